@@ -75,6 +75,22 @@ pub enum Error {
     },
 }
 
+/// Checks a number: finite and within the closed `range` (min, max); the error names `field`.
+pub fn check_range(field: &'static str, value: f64, range: (f64, f64)) -> Result<(), Error> {
+    if !value.is_finite() {
+        return Err(Error::NotFinite { field });
+    }
+    if value < range.0 || value > range.1 {
+        return Err(Error::OutOfRange {
+            field,
+            value,
+            min: range.0,
+            max: range.1,
+        });
+    }
+    Ok(())
+}
+
 impl Error {
     /// The field this error names (`""` when it names none).
     pub fn field(&self) -> &'static str {

@@ -46,6 +46,24 @@ pub fn asin_clamped(x: f64) -> f64 {
     libm::asin(x.clamp(-1.0, 1.0))
 }
 
+/// Nearest integer, halfway cases away from zero.
+#[inline]
+pub fn round(x: f64) -> f64 {
+    libm::round(x)
+}
+
+/// Smallest integer not below x.
+#[inline]
+pub fn ceil(x: f64) -> f64 {
+    libm::ceil(x)
+}
+
+/// Largest integer not above x.
+#[inline]
+pub fn floor(x: f64) -> f64 {
+    libm::floor(x)
+}
+
 /// Absolute value.
 #[inline]
 pub fn abs(x: f64) -> f64 {

@@ -96,7 +96,7 @@
 
 use glam::DVec3;
 
-use crate::error::Error;
+use crate::error::{check_range as check, Error};
 use crate::math;
 use crate::paper;
 
@@ -227,22 +227,6 @@ struct Geometry {
     slope_changes_up: [f64; 4],
     /// W - (N + N_f) D, not below 0, m.
     bottom_width_m: f64,
-}
-
-/// Checks a number: finite and within `range`.
-fn check(field: &'static str, value: f64, range: (f64, f64)) -> Result<(), Error> {
-    if !value.is_finite() {
-        return Err(Error::NotFinite { field });
-    }
-    if value < range.0 || value > range.1 {
-        return Err(Error::OutOfRange {
-            field,
-            value,
-            min: range.0,
-            max: range.1,
-        });
-    }
-    Ok(())
 }
 
 impl Geometry {

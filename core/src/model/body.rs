@@ -1,0 +1,152 @@
+//! The sprung body in six degrees of freedom, with the four unsprung masses riding on it.
+//!
+//! Newton-Euler about the sprung CG, in body axes. Each unsprung mass m_u is a point at the wheel
+//! centre r_i = hardpoint + s_i Z that moves along the body's Z axis; the linkage carries the
+//! force components perpendicular to Z (N_i), the spring and damper the Z component (F_s,i).
+//! With P = I - Z Z^T (the projection perpendicular to Z), the wheel's inertial acceleration
+//!
+//! ```text
+//! a_w,i = a + alpha x r_i + c_i + s_i'' Z,      c_i = omega x (omega x r_i) + 2 omega x (s_i' Z)
+//! ```
+//!
+//! (a the CG's acceleration, alpha the angular acceleration, both in body axes) and the wheel's
+//! external force G_i (its weight and the tyre's force), the wheel's equations split into
+//!
+//! ```text
+//! along Z:        m_u (a_w,i . Z) = G_i . Z - F_s,i                    -> s_i''
+//! perpendicular:  N_i = m_u P a_w,i - P G_i
+//! ```
+//!
+//! and the body's, with N_i and F_s,i Z acting back on it at r_i, become one symmetric positive
+//! definite 6 x 6 system in (a, alpha):
+//!
+//! ```text
+//! [ m_s I + sum m_u P        -sum m_u P [r_i]x          ] [a    ]   [ m_s g + F_aero + sum f_i                 ]
+//! [ sum m_u [r_i]x P         I_s - sum m_u [r_i]x P [r_i]x ] [alpha] = [ -omega x I_s omega + sum (r_i x f_i + M_i) ]
+//!
+//! f_i = F_s,i Z + P G_i - m_u P c_i
+//! ```
+//!
+//! M_i is the couple that each wheel passes on (its tyre's moment about the wheel centre less the
+//! part about the axle, which spins the wheel), less the steering's J delta'' about Z. The system
+//! is the exact equations of motion of this multibody tree (body + four prismatic joints), except
+//! the wheels' gyroscopic moments, which are neglected. It is solved by a Cholesky
+//! factorisation, no pivoting needed (the matrix is positive definite for positive masses and
+//! inertias).
+//!
+//! Orientation: the unit quaternion q (body to earth) with q' = q (0, omega) / 2.
+
+use glam::{DQuat, DVec3};
+
+use crate::math;
+
+/// The 6 x 6 system above, assembled corner by corner.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodySystem {
+    m: [[f64; 6]; 6],
+    rhs: [f64; 6],
+}
+
+impl BodySystem {
+    /// The body's own part: its mass and principal inertias, its weight and other forces at the
+    /// CG (body axes) and its gyroscopic moment.
+    pub fn new(mass_kg: f64, inertia_kgm2: DVec3, force_n: DVec3, omega: DVec3) -> BodySystem {
+        let mut m = [[0.0; 6]; 6];
+        for (k, row) in m.iter_mut().enumerate().take(3) {
+            row[k] = mass_kg;
+        }
+        m[3][3] = inertia_kgm2.x;
+        m[4][4] = inertia_kgm2.y;
+        m[5][5] = inertia_kgm2.z;
+        let gyro = -omega.cross(inertia_kgm2 * omega);
+        BodySystem {
+            m,
+            rhs: [force_n.x, force_n.y, force_n.z, gyro.x, gyro.y, gyro.z],
+        }
+    }
+
+    /// Adds a point mass `mass_kg` at `r` (body axes) that follows the body perpendicular to Z,
+    /// with the net force `f` it passes to the body (body axes, see the module docs).
+    pub fn add_wheel(&mut self, mass_kg: f64, r: DVec3, f: DVec3) {
+        // J = [P, -P [r]x]: rows of P [r]x for the perpendicular components x and y.
+        // P a_perp + P (alpha x r): x row: a_x + (alpha_y r_z - alpha_z r_y)
+        //                           y row: a_y + (alpha_z r_x - alpha_x r_z)
+        let jx = [1.0, 0.0, 0.0, 0.0, r.z, -r.y];
+        let jy = [0.0, 1.0, 0.0, -r.z, 0.0, r.x];
+        for i in 0..6 {
+            for k in 0..6 {
+                self.m[i][k] += mass_kg * (jx[i] * jx[k] + jy[i] * jy[k]);
+            }
+        }
+        let moment = r.cross(f);
+        self.rhs[0] += f.x;
+        self.rhs[1] += f.y;
+        self.rhs[2] += f.z;
+        self.rhs[3] += moment.x;
+        self.rhs[4] += moment.y;
+        self.rhs[5] += moment.z;
+    }
+
+    /// Adds a moment about the CG (body axes).
+    pub fn add_moment(&mut self, moment: DVec3) {
+        self.rhs[3] += moment.x;
+        self.rhs[4] += moment.y;
+        self.rhs[5] += moment.z;
+    }
+
+    /// Solves for the CG's acceleration and the angular acceleration (body axes). A matrix that
+    /// is not positive definite (only possible with non-finite inputs) gives NaN, which the
+    /// integrator's check reports.
+    pub fn solve(&self) -> (DVec3, DVec3) {
+        let mut l = [[0.0; 6]; 6];
+        for i in 0..6 {
+            for j in 0..=i {
+                let mut sum = self.m[i][j];
+                for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
+                    sum -= a * b;
+                }
+                if i == j {
+                    if sum.is_nan() || sum <= 0.0 {
+                        return (DVec3::NAN, DVec3::NAN);
+                    }
+                    l[i][i] = math::sqrt(sum);
+                } else {
+                    l[i][j] = sum / l[j][j];
+                }
+            }
+        }
+        let mut y = [0.0; 6];
+        for i in 0..6 {
+            let mut sum = self.rhs[i];
+            for (a, b) in l[i][..i].iter().zip(&y[..i]) {
+                sum -= a * b;
+            }
+            y[i] = sum / l[i][i];
+        }
+        let mut x = [0.0; 6];
+        for i in (0..6).rev() {
+            let mut sum = y[i];
+            for (row, xk) in l[i + 1..].iter().zip(&x[i + 1..]) {
+                sum -= row[i] * xk;
+            }
+            x[i] = sum / l[i][i];
+        }
+        (DVec3::new(x[0], x[1], x[2]), DVec3::new(x[3], x[4], x[5]))
+    }
+}
+
+/// q' = q (0, omega) / 2, as (w, x, y, z).
+pub fn quaternion_rate(q: DQuat, omega: DVec3) -> [f64; 4] {
+    let dq = q * DQuat::from_xyzw(omega.x, omega.y, omega.z, 0.0);
+    [0.5 * dq.w, 0.5 * dq.x, 0.5 * dq.y, 0.5 * dq.z]
+}
+
+/// Roll, pitch and yaw (ZYX Euler angles, rad) of a body-to-earth quaternion: roll + with the
+/// right side down, pitch + nose down (ISO 8855), yaw + counter-clockwise from earth x.
+pub fn euler_angles(q: DQuat) -> (f64, f64, f64) {
+    let (w, x, y, z) = (q.w, q.x, q.y, q.z);
+    let roll = math::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+    let pitch = math::asin_clamped(2.0 * (w * y - z * x));
+    let yaw = math::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+    (roll, pitch, yaw)
+}

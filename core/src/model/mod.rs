@@ -1,0 +1,383 @@
+//! The vehicle on the median: a sprung body in six degrees of freedom, four suspension corners
+//! with their unsprung masses, four wheel spins, a free (or held) steering, Magic Formula tyres
+//! on the local terrain plane with slip relaxation, gravity and aerodynamic drag.
+//!
+//! One module per part, each with its equations:
+//!
+//! - [`state`]: the layout of the [`STATE_LEN`]-number state.
+//! - [`body`]: Newton-Euler for the body with the unsprung masses riding on it (a 6 x 6 solve).
+//! - [`suspension`]: hardpoints, springs, dampers, bump and rebound stops, anti-roll bars.
+//! - [`wheel`]: the contact on the local plane, normal load, relaxation, tyre forces, spin.
+//! - [`steering`]: the steer degree of freedom driven by the kingpin moments.
+//!
+//! A [`Model`] holds the constants derived once from the vehicle data, the ground and the
+//! steering mode; the state is passed in and out ([`Model::step`]): nothing else is carried
+//! from one step to the next, so a run is a pure function of its inputs.
+//!
+//! Aerodynamic drag acts at the CG against the velocity (still air):
+//! F = -rho/2 C_d A |v| v with rho = [`AIR_DENSITY_KGPM3`].
+//!
+//! **What is left out** (each small for a car coasting across a median at highway speed): the
+//! suspension's kinematics (camber, toe and roll-centre changes; each wheel moves straight along
+//! the body's Z), camber thrust, the wheels' gyroscopic moments, the steering's Ackermann
+//! geometry (both wheels steer by delta), contact of the body itself with the ground.
+
+pub mod body;
+pub mod state;
+pub mod steering;
+pub mod suspension;
+pub mod wheel;
+
+use glam::{DMat3, DQuat, DVec3};
+
+pub use state::{State, FL, FR, RL, RR, STATE_LEN};
+
+use crate::error::Error;
+use crate::integrator;
+use crate::math;
+use crate::scenario::Steering;
+use crate::terrain::Terrain;
+use crate::vehicle::VehicleParams;
+use crate::GRAVITY_MPS2;
+use body::BodySystem;
+use state::{
+    quat, vec3, DEFL_X, DEFL_Y, OMEGA, POS, QUAT, SPIN, STEER, STEER_RATE, SUSP, SUSP_RATE, VEL,
+};
+use steering::SteeringSystem;
+use suspension::Suspension;
+use wheel::{SteerMotion, Tyres, WheelMotion, WheelOutput};
+
+/// Density of still air at sea level (ISA), kg/m^3.
+pub const AIR_DENSITY_KGPM3: f64 = 1.225;
+
+/// The largest |lambda dt| of the model's fastest mode that [`Model::check_step`] accepts:
+/// well inside RK4's stability limit (2.8 on the imaginary axis, 2.8 on the real one), so that
+/// the step is set by accuracy.
+pub const MAX_STABLE_RATE_DT: f64 = 1.0;
+
+/// The model's constants: the vehicle, the ground and the steering mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Model {
+    /// The ground.
+    pub terrain: Terrain,
+    /// The suspension corners.
+    pub suspension: Suspension,
+    /// The tyres.
+    pub tyres: Tyres,
+    /// The steering.
+    pub steering: SteeringSystem,
+    /// Sprung mass, kg.
+    pub sprung_mass_kg: f64,
+    /// Sprung principal inertias (roll, pitch, yaw), kg m^2.
+    pub sprung_inertia_kgm2: DVec3,
+    /// rho/2 C_d A, kg/m.
+    pub drag_factor_kg_per_m: f64,
+}
+
+/// What one evaluation of the model saw at each wheel (for figures and tests).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Evaluation {
+    /// The wheels, FL, FR, RL, RR.
+    pub wheels: [WheelOutput; 4],
+    /// Wheel centres (earth), m.
+    pub wheel_centres_m: [DVec3; 4],
+    /// Suspension forces on the body, N.
+    pub suspension_n: [f64; 4],
+    /// Summed kingpin moment of the front tyres, N m.
+    pub kingpin_moment_nm: f64,
+}
+
+impl Model {
+    /// The model of a checked vehicle on a checked ground with the steering `steering`.
+    pub fn new(vehicle: &VehicleParams, terrain: &Terrain, steering: Steering) -> Model {
+        Model {
+            terrain: *terrain,
+            suspension: Suspension::new(vehicle),
+            tyres: Tyres::new(vehicle),
+            steering: SteeringSystem::new(vehicle, steering),
+            sprung_mass_kg: vehicle.sprung_mass_kg,
+            sprung_inertia_kgm2: DVec3::new(
+                vehicle.sprung_roll_inertia_kgm2,
+                vehicle.sprung_pitch_inertia_kgm2,
+                vehicle.sprung_yaw_inertia_kgm2,
+            ),
+            drag_factor_kg_per_m: 0.5
+                * AIR_DENSITY_KGPM3
+                * vehicle.drag_coefficient
+                * vehicle.frontal_area_m2,
+        }
+    }
+
+    /// Number of tyre-model evaluations per [`Model::step`]: four wheels, four Runge-Kutta stages.
+    pub const TYRE_CALLS_PER_STEP: u32 = 16;
+
+    /// An upper estimate of the model's fastest rate |lambda|, 1/s: the stiffest of the wheel
+    /// hop (tyre, spring and stop on the unsprung mass), the wheel spin on its tread spring (and its
+    /// low-speed damping), the
+    /// tread's relaxation at 60 m/s, and the steering's stop, damping and friction band.
+    pub fn fastest_rate_per_s(&self) -> f64 {
+        let t = &self.tyres;
+        let s = &self.suspension;
+        let mut rate: f64 = 0.0;
+        let peak_load = 4.0 * t.model.nominal_load_n;
+        for c in &s.corners {
+            let k = t.vertical_rate_n_per_m + c.spring_rate_n_per_m + s.stop_rate_n_per_m;
+            let m = c.unsprung_mass_kg;
+            let damping = (t.vertical_damping_ns_per_m + c.damping_ns_per_m) / m;
+            rate = rate.max(math::sqrt(k / m)).max(damping);
+        }
+        let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
+        // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
+        let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
+        rate = rate.max(2.0 * spin);
+        let relax = 60.0 / t.lateral_relaxation_m.min(t.longitudinal_relaxation_m);
+        rate = rate.max(relax);
+        let st = &self.steering;
+        if st.mode == Steering::Free {
+            let j = st.inertia_kgm2;
+            rate = rate
+                .max(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j))
+                .max(st.damping_nms_per_rad / j)
+                .max(st.friction_nm / (steering::FRICTION_NULL_BAND_RADPS * j));
+        }
+        rate
+    }
+
+    /// Checks that the step `dt_s` resolves the model's fastest mode
+    /// ([`MAX_STABLE_RATE_DT`]); the error names `solver.dt_s` and the largest step accepted.
+    pub fn check_step(&self, dt_s: f64) -> Result<(), Error> {
+        let max_dt = MAX_STABLE_RATE_DT / self.fastest_rate_per_s();
+        if dt_s > max_dt {
+            return Err(Error::OutOfRange {
+                field: "solver.dt_s",
+                value: dt_s,
+                min: crate::scenario::DT_RANGE_S.0,
+                max: max_dt,
+            });
+        }
+        Ok(())
+    }
+
+    /// Advances `state` by one RK4 step of `dt_s` and renormalises its quaternion; `step` (the
+    /// step's number) names a non-finite result.
+    pub fn step(&self, state: &mut State, dt_s: f64, step: u32) -> Result<(), Error> {
+        integrator::rk4_step(
+            |_t, x, dx| {
+                self.derivative(x, dx);
+            },
+            0.0,
+            dt_s,
+            &mut state.0,
+        );
+        state.renormalise();
+        integrator::check_finite(&state.0, step)
+    }
+
+    /// The state's time derivative.
+    pub fn derivative(&self, x: &[f64; STATE_LEN], dx: &mut [f64; STATE_LEN]) -> Evaluation {
+        let q = quat(x);
+        let rot = DMat3::from_quat(q);
+        let rot_t = rot.transpose();
+        let p = vec3(x, POS);
+        let v = vec3(x, VEL);
+        let omega = vec3(x, OMEGA);
+        let free = self.steering.mode == Steering::Free;
+        let (delta, delta_rate) = if free {
+            (x[STEER], x[STEER_RATE])
+        } else {
+            (0.0, 0.0)
+        };
+        let mut s = [0.0; 4];
+        let mut s_rate = [0.0; 4];
+        s.copy_from_slice(&x[SUSP..SUSP + 4]);
+        s_rate.copy_from_slice(&x[SUSP_RATE..SUSP_RATE + 4]);
+        let f_susp = self.suspension.forces_n(&s, &s_rate);
+
+        let gravity_body = rot_t * DVec3::new(0.0, 0.0, -GRAVITY_MPS2);
+        let drag = v * (-self.drag_factor_kg_per_m * v.length());
+        let mut system = BodySystem::new(
+            self.sprung_mass_kg,
+            self.sprung_inertia_kgm2,
+            gravity_body * self.sprung_mass_kg + rot_t * drag,
+            omega,
+        );
+        let omega_earth = rot * omega;
+        let body_z = rot * DVec3::Z;
+        let mut eval = Evaluation {
+            suspension_n: f_susp,
+            ..Evaluation::default()
+        };
+        let mut wheel_terms = [(DVec3::ZERO, DVec3::ZERO, 0.0); 4];
+        for (i, corner) in self.suspension.corners.iter().enumerate() {
+            let r = corner.hardpoint_m + DVec3::Z * s[i];
+            let centre = p + rot * r;
+            let velocity = v + rot * (omega.cross(r) + DVec3::Z * s_rate[i]);
+            let steer = if corner.steered { delta } else { 0.0 };
+            let (sin_d, cos_d) = (math::sin(steer), math::cos(steer));
+            let heading = rot * DVec3::new(cos_d, sin_d, 0.0);
+            let axle = rot * DVec3::new(-sin_d, cos_d, 0.0);
+            let steering = if corner.steered {
+                let side = if corner.side > 0.0 { 0 } else { 1 };
+                Some(SteerMotion {
+                    kingpin_axis: rot * self.steering.kingpin_axes[side],
+                    body_z,
+                    rate_radps: delta_rate,
+                    trail_m: self.steering.trail_m,
+                    lateral_offset_m: corner.side * self.steering.scrub_m,
+                })
+            } else {
+                None
+            };
+            let motion = WheelMotion {
+                centre_m: centre,
+                velocity_mps: velocity,
+                body_rate_radps: omega_earth,
+                heading,
+                axle,
+                spin_radps: x[SPIN + i],
+                steering,
+            };
+            let out = wheel::contact(
+                &self.tyres,
+                &self.terrain,
+                &motion,
+                x[DEFL_Y + i],
+                x[DEFL_X + i],
+            );
+            dx[DEFL_Y + i] = out.deflection_rates_mps[0];
+            dx[DEFL_X + i] = out.deflection_rates_mps[1];
+            dx[SPIN + i] = out.spin_torque_nm / self.tyres.spin_inertia_kgm2;
+            eval.kingpin_moment_nm += out.kingpin_moment_nm;
+
+            let m_u = corner.unsprung_mass_kg;
+            let g_wheel = gravity_body * m_u + rot_t * out.force_n;
+            let c = omega.cross(omega.cross(r)) + omega.cross(DVec3::Z * s_rate[i]) * 2.0;
+            let f = DVec3::new(g_wheel.x - m_u * c.x, g_wheel.y - m_u * c.y, f_susp[i]);
+            system.add_wheel(m_u, r, f);
+            system.add_moment(rot_t * out.moment_to_body_nm);
+            wheel_terms[i] = (r, c, g_wheel.z);
+            eval.wheels[i] = out;
+            eval.wheel_centres_m[i] = centre;
+        }
+
+        let steer_accel = self
+            .steering
+            .acceleration(delta, delta_rate, eval.kingpin_moment_nm);
+        if free {
+            system.add_moment(DVec3::Z * (-self.steering.inertia_kgm2 * steer_accel));
+        }
+        let (a, alpha) = system.solve();
+
+        for (i, corner) in self.suspension.corners.iter().enumerate() {
+            let (r, c, g_z) = wheel_terms[i];
+            let along_z = a.z + alpha.cross(r).z + c.z;
+            dx[SUSP + i] = s_rate[i];
+            dx[SUSP_RATE + i] = (g_z - f_susp[i]) / corner.unsprung_mass_kg - along_z;
+        }
+        dx[POS] = v.x;
+        dx[POS + 1] = v.y;
+        dx[POS + 2] = v.z;
+        let acc = rot * a;
+        dx[VEL] = acc.x;
+        dx[VEL + 1] = acc.y;
+        dx[VEL + 2] = acc.z;
+        let dq = body::quaternion_rate(q, omega);
+        dx[QUAT..QUAT + 4].copy_from_slice(&dq);
+        dx[OMEGA] = alpha.x;
+        dx[OMEGA + 1] = alpha.y;
+        dx[OMEGA + 2] = alpha.z;
+        if free {
+            dx[STEER] = delta_rate;
+            dx[STEER_RATE] = steer_accel;
+        } else {
+            dx[STEER] = 0.0;
+            dx[STEER_RATE] = 0.0;
+        }
+        eval
+    }
+
+    /// What the model sees at `state` (wheel contacts, loads), without advancing it.
+    pub fn evaluate(&self, state: &State) -> Evaluation {
+        let mut dx = [0.0; STATE_LEN];
+        self.derivative(&state.0, &mut dx)
+    }
+
+    /// Wheel centre `i` (earth), m.
+    pub fn wheel_centre_m(&self, state: &State, i: usize) -> DVec3 {
+        let c = &self.suspension.corners[i & 3];
+        let r = c.hardpoint_m + DVec3::Z * state.suspension_m(i);
+        state.position_m() + state.orientation() * r
+    }
+
+    /// The vehicle at rest in static equilibrium on level ground z = 0, suspension settled and
+    /// tyres at their static deflections, CG at (x, y), heading `heading_rad`, moving at
+    /// `speed_mps` along its heading with every wheel rolling freely (spin = speed / R_e).
+    pub fn static_state(&self, x_m: f64, y_m: f64, heading_rad: f64, speed_mps: f64) -> State {
+        let mut st = State([0.0; STATE_LEN]);
+        // Hardpoints put the CG at its static height when each tyre carries its static load.
+        let height = -self.suspension.corners[FL].hardpoint_m.z + self.tyres.radius_m
+            - self.suspension.corners[FL].static_tyre_load_n / self.tyres.vertical_rate_n_per_m;
+        st.set_position_m(DVec3::new(x_m, y_m, height));
+        st.set_orientation(DQuat::from_rotation_z(heading_rad));
+        st.set_velocity_mps(DVec3::new(
+            speed_mps * math::cos(heading_rad),
+            speed_mps * math::sin(heading_rad),
+            0.0,
+        ));
+        for (i, c) in self.suspension.corners.iter().enumerate() {
+            let deflection = c.static_tyre_load_n / self.tyres.vertical_rate_n_per_m;
+            st.0[SPIN + i] = speed_mps / self.tyres.rolling_radius_m(deflection);
+        }
+        st
+    }
+
+    /// The start of a run (`model.md` section 1): [`Model::static_state`] at `speed_mps` and
+    /// heading `heading_rad`, placed so that the right-front wheel centre stands over the
+    /// first point of the entry edge's rounding, y = W/2 + L/2 (where the carriageway is still
+    /// exactly flat, so the equilibrium is exact), at x = 0.
+    pub fn start_state(&self, speed_mps: f64, heading_rad: f64) -> State {
+        let y_rf = self.terrain.entry_edge_y_m() + 0.5 * self.terrain.rounding_m();
+        let rf = self.suspension.corners[FR].hardpoint_m;
+        let (sin_h, cos_h) = (math::sin(heading_rad), math::cos(heading_rad));
+        // CG = RF - Rz(psi) (x_rf, y_rf) in the ground plane.
+        let x = -(cos_h * rf.x - sin_h * rf.y);
+        let y = y_rf - (sin_h * rf.x + cos_h * rf.y);
+        self.static_state(x, y, heading_rad, speed_mps)
+    }
+
+    /// The mechanical energy of `state`, J: kinetic (body, unsprung masses, wheel spins,
+    /// steering), gravitational (from z = 0), and stored in the suspension and the tyres'
+    /// radial springs (the tread's small tangential springs are left out).
+    pub fn energy_j(&self, state: &State) -> f64 {
+        let q = state.orientation();
+        let v = state.velocity_mps();
+        let omega = state.angular_velocity_radps();
+        let i = self.sprung_inertia_kgm2;
+        let mut e = 0.5 * self.sprung_mass_kg * v.length_squared()
+            + 0.5 * (i * omega).dot(omega)
+            + self.sprung_mass_kg * GRAVITY_MPS2 * state.position_m().z;
+        let mut s = [0.0; 4];
+        s.copy_from_slice(&state.0[SUSP..SUSP + 4]);
+        e += self.suspension.stored_energy_j(&s);
+        let eval = self.evaluate(state);
+        for (k, c) in self.suspension.corners.iter().enumerate() {
+            let r = c.hardpoint_m + DVec3::Z * s[k];
+            let vw = v + q * (omega.cross(r) + DVec3::Z * state.0[SUSP_RATE + k]);
+            let centre = eval.wheel_centres_m[k];
+            e += 0.5 * c.unsprung_mass_kg * vw.length_squared()
+                + c.unsprung_mass_kg * GRAVITY_MPS2 * centre.z
+                + 0.5 * self.tyres.spin_inertia_kgm2 * state.0[SPIN + k] * state.0[SPIN + k];
+            let d = eval.wheels[k].deflection_m;
+            if d > 0.0 {
+                e += 0.5 * self.tyres.vertical_rate_n_per_m * d * d;
+            }
+        }
+        if self.steering.mode == Steering::Free {
+            e += 0.5
+                * self.steering.inertia_kgm2
+                * state.steer_rate_radps()
+                * state.steer_rate_radps();
+        }
+        e
+    }
+}

@@ -1,0 +1,112 @@
+//! The steering system let go: the front road wheels' common steer angle delta as a state,
+//! driven by the tyres' moments about the kingpins, with zero torque at the steering wheel.
+//!
+//! This is the one-degree-of-freedom "rigid column" form of HVE's steer degree of freedom (HVE
+//! SIMON manual, "Steering System", Eqs. 33-39, as gathered in `shared/docs/steering.md`
+//! section 1): both wheels share one angle, and the column's inertia, damping and friction are
+//! referred to the road wheels (the vehicle data's `steering_*` fields).
+//!
+//! ```text
+//! J delta'' = sum_{FL,FR} M_kp,i  -  c delta'  -  T_f clamp(delta' / eps, -1, 1)  +  M_stop
+//! M_kp,i    = e_kp,i . ((C_i - K_i) x F_i + Mz_i n_i)
+//! M_stop    = -k_stop (delta - delta_lock sgn delta)   beyond the lock, else 0
+//! ```
+//!
+//! - e_kp,i, the kingpin axis of wheel i, leans rearward by the caster angle nu and inboard by
+//!   the kingpin inclination sigma: e_kp = (-tan nu, -side tan sigma, 1) normalised, in body axes
+//!   (side = +1 left, -1 right).
+//! - K_i is the axis's ground point: ahead of the contact centre by the mechanical trail t_m and
+//!   inboard of it by the scrub radius r_s, so C - K = -t_m e_heading + side r_s e_axle (the
+//!   wheel's own, steered, heading and axle).
+//! - F_i is the whole tyre force at C (longitudinal, lateral and normal) and Mz_i the tyre's
+//!   aligning moment (its pneumatic trail). Written out at small angles, the triple product holds
+//!   every textbook term (Gillespie, *Fundamentals of Vehicle Dynamics*, ch. 8): the lateral
+//!   force on the total trail, -(t_m + t_p) Fy; the longitudinal forces on the scrub radius,
+//!   r_s (Fx_R - Fx_L); the load difference on caster and inclination,
+//!   (Fz_R - Fz_L)(r_s sin nu + t_m sin sigma) cos delta; and the lift of both wheels,
+//!   (Fz_L + Fz_R)(t_m sin nu - r_s sin sigma) sin delta (derivable as -dU/d delta from the
+//!   contact's height as it turns about the tilted axis).
+//! - Friction has a null band eps ([`FRICTION_NULL_BAND_RADPS`]), HVE's Eq. 36: viscous below
+//!   it, Coulomb above, so that the steering can come to rest without chattering.
+//!
+//! On a cross-slope the tyres hold the car up the slope with a lateral force Fy > 0 (to the
+//! left); acting a trail behind the kingpins it turns the free wheels to the right, downhill:
+//! the effect `model.md` section 7 describes.
+//!
+//! **Held steering** ([`crate::scenario::Steering::Held`]) keeps delta = 0: the wheels are
+//! then part of the body.
+//!
+//! **Reaction on the body.** The tyres' moments reach the body through the wheels; the part that
+//! accelerates the steering, J delta'', is taken off the body's moment about its Z axis, so the
+//! pair conserves angular momentum. The steering's inertia is referred to the road wheels and
+//! mostly the column's (J_sw i_s^2); its gyroscopic coupling with the body's yaw is neglected.
+
+use glam::DVec3;
+
+use crate::math;
+use crate::scenario::Steering;
+use crate::vehicle::VehicleParams;
+
+/// Width of the friction's null band in steer rate, rad/s (about 1.1 deg/s at the road wheels,
+/// 17 deg/s at the hand wheel of a 15:1 ratio). HVE's own null band is a user's choice; this
+/// one keeps the band's linear slope T_f / eps within reach of the 1 ms Runge-Kutta step for
+/// every accepted set of data (the time constant J eps / T_f is 8 ms for the C-class preset).
+pub const FRICTION_NULL_BAND_RADPS: f64 = 0.02;
+/// Stiffness of the steering stops at the lock angle, N m/rad.
+pub const STOP_RATE_NM_PER_RAD: f64 = 2.0e4;
+
+/// The steering system's constants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteeringSystem {
+    /// Free or held.
+    pub mode: Steering,
+    /// Kingpin axes of the left and right front wheels, unit, body axes.
+    pub kingpin_axes: [DVec3; 2],
+    /// Mechanical trail, m.
+    pub trail_m: f64,
+    /// Scrub radius, m.
+    pub scrub_m: f64,
+    /// Inertia at the road wheels, kg m^2.
+    pub inertia_kgm2: f64,
+    /// Viscous damping, N m s/rad.
+    pub damping_nms_per_rad: f64,
+    /// Coulomb friction, N m.
+    pub friction_nm: f64,
+    /// Lock angle, rad.
+    pub lock_rad: f64,
+}
+
+impl SteeringSystem {
+    /// The steering of a vehicle, free or held.
+    pub fn new(p: &VehicleParams, mode: Steering) -> SteeringSystem {
+        let tan_nu = math::tan(math::deg_to_rad(p.caster_deg));
+        let tan_sigma = math::tan(math::deg_to_rad(p.kingpin_inclination_deg));
+        let axis = |side: f64| DVec3::new(-tan_nu, -side * tan_sigma, 1.0).normalize();
+        SteeringSystem {
+            mode,
+            kingpin_axes: [axis(1.0), axis(-1.0)],
+            trail_m: p.mechanical_trail_m,
+            scrub_m: p.scrub_radius_m,
+            inertia_kgm2: p.steering_inertia_kgm2,
+            damping_nms_per_rad: p.steering_damping_nms_per_rad,
+            friction_nm: p.steering_friction_nm,
+            lock_rad: math::deg_to_rad(p.steering_lock_deg),
+        }
+    }
+
+    /// Steer acceleration (rad/s^2) at angle `delta`, rate `rate`, under the summed kingpin
+    /// moment of the tyres `kingpin_moment_nm`. Zero when the steering is held.
+    pub fn acceleration(&self, delta: f64, rate: f64, kingpin_moment_nm: f64) -> f64 {
+        if self.mode == Steering::Held {
+            return 0.0;
+        }
+        let friction = self.friction_nm * (rate / FRICTION_NULL_BAND_RADPS).clamp(-1.0, 1.0);
+        let mut stop = 0.0;
+        if delta > self.lock_rad {
+            stop = -STOP_RATE_NM_PER_RAD * (delta - self.lock_rad);
+        } else if delta < -self.lock_rad {
+            stop = -STOP_RATE_NM_PER_RAD * (delta + self.lock_rad);
+        }
+        (kingpin_moment_nm - self.damping_nms_per_rad * rate - friction + stop) / self.inertia_kgm2
+    }
+}

@@ -1,0 +1,320 @@
+//! One wheel on the ground: the contact on the local terrain plane, the normal load from the
+//! tyre's deflection, the slips with their relaxation (the low-speed treatment), the tyre's
+//! forces, and what they do to the wheel's spin, the body and the steering.
+//!
+//! ## Contact
+//!
+//! The ground under a wheel is replaced by its tangent plane at the foot of the wheel centre W:
+//! sample the terrain below W, drop W onto that plane along its normal, sample again at the foot
+//! and take that plane (height h, unit normal n). The loaded radius is the distance of W from
+//! the plane, d = n . (W - P), P the plane's point below W; the contact point is C = W - d n,
+//! the radial deflection delta = R0 - d (no contact while delta <= 0). On a slope this puts C
+//! uphill of "straight down" by about d sin(slope): 5 cm on 1:6 for a car.
+//!
+//! ```text
+//! Fz = max(0, k_t delta + c_t delta')          delta' = -n . v_W
+//! ```
+//!
+//! ## Contact frame and slips
+//!
+//! e_x is the wheel's heading projected on the ground plane and normalised, e_y = n x e_x. The
+//! velocity of the contact point as a point of the wheel carrier is
+//! v_C = v_W + omega x (C - W) (+ the steer rate's share for a steered wheel, below); with the
+//! effective rolling radius R_e = R0 - delta / 3 and the wheel's spin Omega,
+//!
+//! ```text
+//! v_x = v_C . e_x,   v_sy = v_C . e_y,   v_sx = v_x - Omega R_e        (slip velocities)
+//! ```
+//!
+//! **Relaxation.** The tread's deflections u_y, u_x are states (Pacejka, *Tire and Vehicle
+//! Dynamics*, 3rd ed., section 7.2: the single-contact-point transient model):
+//!
+//! ```text
+//! u_y' = v_sy - V_y u_y / sigma_y,   V_y = sqrt(v_x^2 + v_sy^2)
+//! u_x' = v_sx - V_x u_x / sigma_x,   V_x = sqrt(v_x^2 + v_sx^2)
+//! alpha = asin(u_y / sigma_y),       kappa = -r / sqrt(1 - r^2),  r = u_x / sigma_x
+//! ```
+//!
+//! In steady rolling u_y / sigma_y = v_sy / V_y = sin alpha and r = v_sx / V_x, so alpha and
+//! kappa = (Omega R_e - v_x) / |v_x| come out exactly. Pacejka's form has |v_x| where this one
+//! has V: the two agree to second order in the slip, and V keeps the deflection bounded
+//! (|u| < sigma) when the contact slides at v_x = 0, where |v_x| would let it grow without limit
+//! and store a force that no longer exists. Near rest nothing is singular: at v = 0 the
+//! deflections hold (u' = 0), so the tread acts as a spring of stiffness C_alpha / sigma_y
+//! (C_x / sigma_x) and a car parked on a slope stays where it is instead of creeping.
+//!
+//! **Low-speed damping.** That spring has no damping of its own at rest (the relaxation's
+//! damping C / V vanishes with V), so below [`LOW_SPEED_MPS`] a damping force fades in:
+//!
+//! ```text
+//! Fy_damp = -(C_alpha / V_low) v_sy w(|v_x|)
+//! Fx_damp = -(2 sqrt(J_w C_x / sigma_x) / R_e) v_sx w(|v_x|)
+//! w(v) = (1 + cos(pi v / V_low)) / 2 for v < V_low, else 0
+//! ```
+//!
+//! with C_alpha and C_x the slip stiffnesses at the current load. Laterally that is about the
+//! critical damping of the tread spring with a quarter of the car on it; longitudinally the
+//! tread spring carries the wheel's spin inertia, not the car (the wheels roll freely), so the
+//! damping is the critical one of that much lighter mode (C_alpha / V_low there would make it a
+//! thousand times faster than the rest of the model). This is MF-Tyre's "low-speed damping"
+//! idea in its simplest form. The total force is then held within the friction limit.
+//!
+//! Without contact the deflections relax to zero with the time constant
+//! [`AIRBORNE_RELAXATION_S`].
+//!
+//! ## Spin, and what reaches the body
+//!
+//! The tyre's force F = Fx e_x + Fy e_y + Fz n acts at C, with the aligning moment Mz n. About
+//! the wheel centre that is M_W = (C - W) x F + Mz n. Its component about the axle a drives the
+//! spin; the rest is passed to the body as a couple (the wheel is a point mass on its axle):
+//!
+//! ```text
+//! J_w Omega' = M_W . a + M_rr,    M_rr = -f_rr Fz R_e tanh(Omega R_e / V_rr)
+//! ```
+//!
+//! M_rr is the rolling resistance (the normal load's offset ahead of the contact centre),
+//! smoothed through zero speed over [`ROLLING_RESISTANCE_SMOOTHING_MPS`].
+
+use glam::DVec3;
+
+use crate::math;
+use crate::terrain::Terrain;
+use crate::tyre::{self, Slip, TyreParams};
+use crate::vehicle::VehicleParams;
+
+/// Speed below which the tread's standstill damping fades in, m/s.
+pub const LOW_SPEED_MPS: f64 = 2.0;
+/// Time constant with which the tread's deflections relax while the wheel is off the ground, s.
+pub const AIRBORNE_RELAXATION_S: f64 = 0.01;
+/// Wheel speed over which the rolling resistance's direction changes sign smoothly, m/s.
+pub const ROLLING_RESISTANCE_SMOOTHING_MPS: f64 = 0.05;
+/// The largest |u_x| / sigma_x used for the longitudinal slip (|kappa| up to 22).
+pub const MAX_LONGITUDINAL_SLIP_RATIO: f64 = 0.999;
+
+/// The tyre's constants (all four alike).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tyres {
+    /// The force model's coefficients.
+    pub model: TyreParams,
+    /// Unloaded radius R0, m.
+    pub radius_m: f64,
+    /// Radial stiffness, N/m.
+    pub vertical_rate_n_per_m: f64,
+    /// Radial damping, N s/m.
+    pub vertical_damping_ns_per_m: f64,
+    /// Spin inertia of one wheel, kg m^2.
+    pub spin_inertia_kgm2: f64,
+    /// Rolling-resistance coefficient.
+    pub rolling_resistance: f64,
+    /// Lateral relaxation length, m.
+    pub lateral_relaxation_m: f64,
+    /// Longitudinal relaxation length, m.
+    pub longitudinal_relaxation_m: f64,
+}
+
+impl Tyres {
+    /// The tyres of a vehicle.
+    pub fn new(p: &VehicleParams) -> Tyres {
+        Tyres {
+            model: TyreParams::from_vehicle(p),
+            radius_m: p.tyre_unloaded_radius_m,
+            vertical_rate_n_per_m: p.tyre_vertical_rate_n_per_m,
+            vertical_damping_ns_per_m: p.tyre_vertical_damping_ns_per_m,
+            spin_inertia_kgm2: p.wheel_spin_inertia_kgm2,
+            rolling_resistance: p.rolling_resistance_coefficient,
+            lateral_relaxation_m: p.tyre_lateral_relaxation_m,
+            longitudinal_relaxation_m: p.tyre_longitudinal_relaxation_m,
+        }
+    }
+
+    /// Effective rolling radius at a radial deflection, m.
+    pub fn rolling_radius_m(&self, deflection_m: f64) -> f64 {
+        (self.radius_m - deflection_m / 3.0).max(0.5 * self.radius_m)
+    }
+}
+
+/// Where a wheel is and how it moves (earth axes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelMotion {
+    /// Wheel centre, m.
+    pub centre_m: DVec3,
+    /// Wheel-centre velocity, m/s.
+    pub velocity_mps: DVec3,
+    /// The body's angular velocity, rad/s.
+    pub body_rate_radps: DVec3,
+    /// The wheel's heading (unit, in its plane, perpendicular to the axle).
+    pub heading: DVec3,
+    /// The axle direction (unit, to the vehicle's left).
+    pub axle: DVec3,
+    /// Spin, rad/s.
+    pub spin_radps: f64,
+    /// For a steered wheel: the steer axis (unit, body Z), the steer rate (rad/s) and the
+    /// kingpin's ground offsets (trail ahead of the contact, m; lateral offset to the contact,
+    /// + to the left, m). `None` for a rear wheel.
+    pub steering: Option<SteerMotion>,
+}
+
+/// A steered wheel's kingpin, as the contact sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerMotion {
+    /// The kingpin axis, unit (earth).
+    pub kingpin_axis: DVec3,
+    /// The body's Z axis (earth), about which the steer rate turns the wheel.
+    pub body_z: DVec3,
+    /// Steer rate, rad/s.
+    pub rate_radps: f64,
+    /// Mechanical trail: the kingpin meets the ground this far ahead of the contact, m.
+    pub trail_m: f64,
+    /// The contact lies this far to the vehicle's left of the kingpin's ground point, m
+    /// (+ scrub on a left wheel, - on a right one).
+    pub lateral_offset_m: f64,
+}
+
+/// One wheel's contact and its effects.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelOutput {
+    /// Contact point C (earth), m.
+    pub contact_m: DVec3,
+    /// Ground normal at C.
+    pub normal: DVec3,
+    /// Radial deflection, m (<= 0: off the ground).
+    pub deflection_m: f64,
+    /// Normal load, N.
+    pub fz_n: f64,
+    /// Longitudinal force, N (contact frame).
+    pub fx_n: f64,
+    /// Lateral force, N (contact frame).
+    pub fy_n: f64,
+    /// Aligning moment, N m.
+    pub mz_nm: f64,
+    /// Force of the ground on the wheel (earth), N.
+    pub force_n: DVec3,
+    /// Moment about the wheel centre passed to the body (earth), N m.
+    pub moment_to_body_nm: DVec3,
+    /// Torque about the axle that drives the spin, N m.
+    pub spin_torque_nm: f64,
+    /// Moment of the tyre's force and aligning moment about the kingpin axis, N m (0 for a rear
+    /// wheel).
+    pub kingpin_moment_nm: f64,
+    /// Rates of the tread deflections u_y, u_x, m/s.
+    pub deflection_rates_mps: [f64; 2],
+}
+
+/// The contact of one wheel with deflection states `u_y`, `u_x` (m).
+pub fn contact(
+    tyres: &Tyres,
+    terrain: &Terrain,
+    wheel: &WheelMotion,
+    u_y: f64,
+    u_x: f64,
+) -> WheelOutput {
+    let w = wheel.centre_m;
+    // The tangent plane at the foot of W: sample below W, drop W on that plane, sample again.
+    let first = terrain.sample(w.x, w.y);
+    let d1 = first.normal.z * (w.z - first.height_m);
+    let foot = w - first.normal * d1;
+    let ground = terrain.sample(foot.x, foot.y);
+    let n = ground.normal;
+    let plane_point = DVec3::new(foot.x, foot.y, ground.height_m);
+    let d = n.dot(w - plane_point);
+    let deflection = tyres.radius_m - d;
+    let mut out = WheelOutput {
+        contact_m: w - n * d,
+        normal: n,
+        deflection_m: deflection,
+        ..WheelOutput::default()
+    };
+    if deflection <= 0.0 || deflection.is_nan() {
+        out.deflection_rates_mps = [-u_y / AIRBORNE_RELAXATION_S, -u_x / AIRBORNE_RELAXATION_S];
+        out.spin_torque_nm = 0.0;
+        return out;
+    }
+    let c = out.contact_m;
+    let deflection_rate = -n.dot(wheel.velocity_mps);
+    let fz = (tyres.vertical_rate_n_per_m * deflection
+        + tyres.vertical_damping_ns_per_m * deflection_rate)
+        .max(0.0);
+
+    // Contact frame.
+    let along = wheel.heading - n * wheel.heading.dot(n);
+    let ex = if along.length_squared() > 1e-12 {
+        along.normalize()
+    } else {
+        // The wheel lies flat on the ground (rolled over): any direction in the plane.
+        n.cross(wheel.axle).normalize_or_zero()
+    };
+    let ey = n.cross(ex);
+
+    // Contact-point velocity of the wheel carrier.
+    let mut v_c = wheel.velocity_mps + wheel.body_rate_radps.cross(c - w);
+    let mut kingpin_offset = DVec3::ZERO;
+    if let Some(s) = wheel.steering {
+        // C - K: the contact relative to the kingpin's ground point.
+        kingpin_offset = wheel.heading * (-s.trail_m) + wheel.axle * s.lateral_offset_m;
+        v_c += s.body_z.cross(kingpin_offset) * s.rate_radps;
+    }
+    let r_e = tyres.rolling_radius_m(deflection);
+    let v_x = v_c.dot(ex);
+    let v_sy = v_c.dot(ey);
+    let v_sx = v_x - wheel.spin_radps * r_e;
+    let sigma_y = tyres.lateral_relaxation_m;
+    let sigma_x = tyres.longitudinal_relaxation_m;
+    let speed_y = math::sqrt(v_x * v_x + v_sy * v_sy);
+    let speed_x = math::sqrt(v_x * v_x + v_sx * v_sx);
+    out.deflection_rates_mps = [
+        v_sy - speed_y * u_y / sigma_y,
+        v_sx - speed_x * u_x / sigma_x,
+    ];
+
+    let alpha = math::asin_clamped(u_y / sigma_y);
+    let r = (u_x / sigma_x).clamp(-MAX_LONGITUDINAL_SLIP_RATIO, MAX_LONGITUDINAL_SLIP_RATIO);
+    let kappa = -r / math::sqrt(1.0 - r * r);
+    let f = tyre::forces(
+        &tyres.model,
+        fz,
+        Slip {
+            longitudinal: kappa,
+            angle_rad: alpha,
+        },
+    );
+
+    let rolling = math::abs(v_x);
+    let fade = if rolling < LOW_SPEED_MPS {
+        0.5 * (1.0 + math::cos(core::f64::consts::PI * rolling / LOW_SPEED_MPS))
+    } else {
+        0.0
+    };
+    let mut fx = f.fx_n;
+    let mut fy = f.fy_n;
+    if fade > 0.0 {
+        fy -= tyres.model.cornering_stiffness_n_per_rad(fz) / LOW_SPEED_MPS * v_sy * fade;
+        let tread_rate = tyres.model.longitudinal_stiffness_n(fz) / sigma_x;
+        let spin_damping = 2.0 * math::sqrt(tread_rate * tyres.spin_inertia_kgm2) / r_e;
+        fx -= spin_damping * v_sx * fade;
+        let fy_max = tyres.model.lateral_friction_at(fz) * fz;
+        let fx_max = tyres.model.longitudinal_friction_at(fz) * fz;
+        fy = fy.clamp(-fy_max, fy_max);
+        fx = fx.clamp(-fx_max, fx_max);
+    }
+
+    let force = ex * fx + ey * fy + n * fz;
+    let moment = (c - w).cross(force) + n * f.mz_nm;
+    let about_axle = moment.dot(wheel.axle);
+    let rolling_resistance = -tyres.rolling_resistance
+        * fz
+        * r_e
+        * math::tanh(wheel.spin_radps * r_e / ROLLING_RESISTANCE_SMOOTHING_MPS);
+    out.fz_n = fz;
+    out.fx_n = fx;
+    out.fy_n = fy;
+    out.mz_nm = f.mz_nm;
+    out.force_n = force;
+    out.moment_to_body_nm = moment - wheel.axle * about_axle;
+    out.spin_torque_nm = about_axle + rolling_resistance;
+    if let Some(s) = wheel.steering {
+        out.kingpin_moment_nm = s
+            .kingpin_axis
+            .dot(kingpin_offset.cross(force) + n * f.mz_nm);
+    }
+    out
+}

@@ -1,0 +1,263 @@
+//! A scenario: everything one run depends on, checked. A run is a pure function of it.
+//!
+//! The defaults are the paper's C-class hatchback on the 1:6 median at 60 km/h and 10 deg
+//! ([`Scenario::PAPER_DEFAULT`]). Every field is SI inside; the JSON names carry the unit
+//! (`speed_kmh`, `angle_deg`, `dt_s`); see [`crate::config::scenario`] for the JSON form.
+
+use crate::error::{check_range as check, Error};
+use crate::impact::{IMPULSE_RATIO_RANGE, PAPER_BARRIER_MASS_KG, PAPER_IMPULSE_RATIO};
+use crate::math;
+use crate::terrain::MedianParams;
+use crate::vehicle::presets::{self, Preset};
+use crate::vehicle::VehicleParams;
+
+/// Accepted encroachment speed, km/h.
+pub const SPEED_RANGE_KMH: (f64, f64) = (1.0, 200.0);
+/// Accepted encroachment angle, deg (the angle between the road and the vehicle's path at the
+/// edge, positive towards the barrier).
+pub const ANGLE_RANGE_DEG: (f64, f64) = (0.5, 60.0);
+/// Accepted integrator step, s.
+pub const DT_RANGE_S: (f64, f64) = (1e-4, 0.005);
+/// Accepted bound on the run's duration, s.
+pub const MAX_TIME_RANGE_S: (f64, f64) = (0.01, 120.0);
+/// Accepted sample interval of the trajectory, s (at least one step; a whole number of steps).
+pub const SAMPLE_INTERVAL_RANGE_S: (f64, f64) = (1e-4, 10.0);
+/// Accepted restitution coefficient.
+pub const RESTITUTION_RANGE: (f64, f64) = (0.0, 1.0);
+/// Accepted barrier mass and yaw inertia (kg, kg m^2).
+pub const BARRIER_INERTIA_RANGE: (f64, f64) = (1.0, 1e15);
+
+/// How fast and at what angle the vehicle crosses the median edge.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Encroachment {
+    /// Speed at the edge, km/h (default 60, the paper's).
+    pub speed_kmh: f64,
+    /// Angle between the road and the vehicle's heading at the edge, deg, towards the barrier
+    /// (default 10). The heading at the edge is psi = -angle.
+    pub angle_deg: f64,
+}
+
+impl Encroachment {
+    /// The encroachment speed, m/s.
+    pub fn speed_mps(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+
+    /// The heading at the edge, psi = -angle, rad.
+    pub fn heading_rad(&self) -> f64 {
+        -math::deg_to_rad(self.angle_deg)
+    }
+}
+
+/// What the steering wheel does once the controls are released.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Steering {
+    /// Let go: the road-wheel steer angle is a state driven by the moments about the kingpins
+    /// (the paper's "controls released"; the default).
+    Free,
+    /// Held straight ahead: the steer angle stays 0 (for comparison).
+    Held,
+}
+
+impl Steering {
+    /// The JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Steering::Free => "free",
+            Steering::Held => "held",
+        }
+    }
+
+    /// The value of a JSON name, `None` if it is none of them.
+    pub fn from_name(name: &str) -> Option<Steering> {
+        match name {
+            "free" => Some(Steering::Free),
+            "held" => Some(Steering::Held),
+            _ => None,
+        }
+    }
+
+    /// The accepted names, for errors.
+    pub const ACCEPTED: &'static str = "free, held";
+}
+
+/// The controls after the edge: all released (no throttle, no brake); the steering free or held.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controls {
+    /// The steering (default [`Steering::Free`]).
+    pub steering: Steering,
+}
+
+/// The collision stage's options (used by the pipeline after barrier contact).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpactOptions {
+    /// Impulse ratio mu (default 0.3, the paper's).
+    pub impulse_ratio: f64,
+    /// Coefficient of restitution; `None` (the default) takes it from the paper's Eq. 19.
+    pub restitution: Option<f64>,
+    /// Barrier mass, kg (default 1e7, the paper's).
+    pub barrier_mass_kg: f64,
+    /// Barrier yaw inertia, kg m^2 (default 1e7).
+    pub barrier_yaw_inertia_kgm2: f64,
+}
+
+/// The integrator's settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solver {
+    /// Fixed step, s (default 0.001).
+    pub dt_s: f64,
+    /// Bound on the whole run's simulated time, s (default 20).
+    pub max_time_s: f64,
+    /// Interval between trajectory samples, s (default 0.01); a whole number of steps.
+    pub sample_interval_s: f64,
+}
+
+impl Solver {
+    /// Steps between two samples (at least 1).
+    pub fn steps_per_sample(&self) -> u32 {
+        let k = math::round(self.sample_interval_s / self.dt_s);
+        if k < 1.0 {
+            1
+        } else {
+            k as u32
+        }
+    }
+
+    /// The most steps a run may take.
+    pub fn max_steps(&self) -> u32 {
+        math::ceil(self.max_time_s / self.dt_s - 1e-9) as u32
+    }
+}
+
+/// A checked scenario. Build it with [`Scenario::new`] (or from JSON through
+/// [`crate::config::scenario`]); every field is then in range and consistent.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scenario {
+    /// The preset the vehicle started from.
+    pub preset: &'static Preset,
+    /// The vehicle (the preset with any overrides applied).
+    pub vehicle: VehicleParams,
+    /// The median's cross-section and barrier.
+    pub median: MedianParams,
+    /// Speed and angle at the edge.
+    pub encroachment: Encroachment,
+    /// The controls after the edge.
+    pub controls: Controls,
+    /// The collision stage's options.
+    pub impact: ImpactOptions,
+    /// The integrator's settings.
+    pub solver: Solver,
+}
+
+impl Scenario {
+    /// Defaults of every part but the vehicle.
+    pub const DEFAULT_ENCROACHMENT: Encroachment = Encroachment {
+        speed_kmh: 60.0,
+        angle_deg: 10.0,
+    };
+    /// Default controls: steering let go.
+    pub const DEFAULT_CONTROLS: Controls = Controls {
+        steering: Steering::Free,
+    };
+    /// Default impact options: the paper's.
+    pub const DEFAULT_IMPACT: ImpactOptions = ImpactOptions {
+        impulse_ratio: PAPER_IMPULSE_RATIO,
+        restitution: None,
+        barrier_mass_kg: PAPER_BARRIER_MASS_KG,
+        barrier_yaw_inertia_kgm2: PAPER_BARRIER_MASS_KG,
+    };
+    /// Default solver: 1 ms steps, 20 s at most, a sample every 10 ms.
+    pub const DEFAULT_SOLVER: Solver = Solver {
+        dt_s: 0.001,
+        max_time_s: 20.0,
+        sample_interval_s: 0.01,
+    };
+
+    /// The paper's C-class, 1:6, 60 km/h, 10 deg case with every default.
+    pub fn paper_default() -> Scenario {
+        let preset = presets::by_name(crate::config::vehicle::DEFAULT_PRESET)
+            .unwrap_or(&presets::PRESETS[0]);
+        Scenario {
+            preset,
+            vehicle: preset.params,
+            median: MedianParams::PAPER,
+            encroachment: Scenario::DEFAULT_ENCROACHMENT,
+            controls: Scenario::DEFAULT_CONTROLS,
+            impact: Scenario::DEFAULT_IMPACT,
+            solver: Scenario::DEFAULT_SOLVER,
+        }
+    }
+
+    /// A scenario from its parts, checked (see [`Scenario::validate`]).
+    pub fn new(
+        preset: &'static Preset,
+        vehicle: VehicleParams,
+        median: MedianParams,
+        encroachment: Encroachment,
+        controls: Controls,
+        impact: ImpactOptions,
+        solver: Solver,
+    ) -> Result<Scenario, Error> {
+        let s = Scenario {
+            preset,
+            vehicle,
+            median,
+            encroachment,
+            controls,
+            impact,
+            solver,
+        };
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks every field; errors name it as in the JSON input.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.vehicle.validate()?;
+        self.median.validate()?;
+        check(
+            "encroachment.speed_kmh",
+            self.encroachment.speed_kmh,
+            SPEED_RANGE_KMH,
+        )?;
+        check(
+            "encroachment.angle_deg",
+            self.encroachment.angle_deg,
+            ANGLE_RANGE_DEG,
+        )?;
+        check(
+            "impact.impulse_ratio",
+            self.impact.impulse_ratio,
+            IMPULSE_RATIO_RANGE,
+        )?;
+        if let Some(e) = self.impact.restitution {
+            check("impact.restitution", e, RESTITUTION_RANGE)?;
+        }
+        check(
+            "impact.barrier_mass_kg",
+            self.impact.barrier_mass_kg,
+            BARRIER_INERTIA_RANGE,
+        )?;
+        check(
+            "impact.barrier_yaw_inertia_kgm2",
+            self.impact.barrier_yaw_inertia_kgm2,
+            BARRIER_INERTIA_RANGE,
+        )?;
+        let s = &self.solver;
+        check("solver.dt_s", s.dt_s, DT_RANGE_S)?;
+        check("solver.max_time_s", s.max_time_s, MAX_TIME_RANGE_S)?;
+        check(
+            "solver.sample_interval_s",
+            s.sample_interval_s,
+            (s.dt_s, SAMPLE_INTERVAL_RANGE_S.1),
+        )?;
+        let k = s.sample_interval_s / s.dt_s;
+        if math::abs(k - math::round(k)) > 1e-6 * k {
+            return Err(Error::Inconsistent {
+                field: "solver.sample_interval_s",
+                reason: "must be a whole number of steps (a multiple of solver.dt_s)",
+            });
+        }
+        Ok(())
+    }
+}
