@@ -188,6 +188,25 @@ impl Scenario {
         }
     }
 
+    /// One of the paper's 36 cases: `preset` on a symmetric median of 1:`slope` (the paper's
+    /// width and depth, barrier on the centreline) at 60 km/h and `angle_deg`, every other field
+    /// at its default. Not checked: `slope` and `angle_deg` are the caller's.
+    pub fn paper_case(preset: &'static Preset, slope: f64, angle_deg: f64) -> Scenario {
+        let mut s = Scenario::paper_default();
+        s.preset = preset;
+        s.vehicle = preset.params;
+        s.median = MedianParams::symmetric(
+            crate::paper::MEDIAN_WIDTH_M,
+            crate::paper::MEDIAN_DEPTH_M,
+            slope,
+        );
+        s.encroachment = Encroachment {
+            speed_kmh: crate::paper::SPEED_KMH,
+            angle_deg,
+        };
+        s
+    }
+
     /// A scenario from its parts, checked (see [`Scenario::validate`]).
     pub fn new(
         preset: &'static Preset,

@@ -19,8 +19,12 @@
 //!
 //! **What is left out** (each small for a car coasting across a median at highway speed): the
 //! suspension's kinematics (camber, toe and roll-centre changes; each wheel moves straight along
-//! the body's Z), camber thrust, the wheels' gyroscopic moments, the steering's Ackermann
-//! geometry (both wheels steer by delta), contact of the body itself with the ground.
+//! the body's Z and passes its tyre's moment about the wheel centre to the body, so the roll and
+//! pitch centres lie on the ground), camber thrust, the tyre's turn-slip (bore) torque at rest,
+//! the wheels' gyroscopic moments, the steering's Ackermann geometry (both wheels steer by
+//! delta), contact of the body itself with the ground.
+//!
+//! **Start and end of the pre-collision stage**: see [`crate::run`] and [`Model::start_state`].
 
 pub mod body;
 pub mod state;
@@ -51,9 +55,12 @@ use wheel::{SteerMotion, Tyres, WheelMotion, WheelOutput};
 pub const AIR_DENSITY_KGPM3: f64 = 1.225;
 
 /// The largest |lambda dt| of the model's fastest mode that [`Model::check_step`] accepts:
-/// well inside RK4's stability limit (2.8 on the imaginary axis, 2.8 on the real one), so that
-/// the step is set by accuracy.
-pub const MAX_STABLE_RATE_DT: f64 = 1.0;
+/// about half RK4's stability limit (2.8 on the imaginary axis, 2.8 on the real one). The
+/// fastest modes are stiff and well damped (the wheel spin on its tread, the tyre's radial
+/// spring on the unsprung mass), so this bound keeps them stable with room for the brief load
+/// peaks beyond those [`Model::fastest_rate_per_s`] assumes; the vehicle's own motion (body
+/// modes of 1-2 Hz, steering of about 4 Hz) is resolved far more finely at the default 1 ms.
+pub const MAX_STABLE_RATE_DT: f64 = 1.5;
 
 /// The model's constants: the vehicle, the ground and the steering mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,13 +120,19 @@ impl Model {
 
     /// An upper estimate of the model's fastest rate |lambda|, 1/s: the stiffest of the wheel
     /// hop (tyre, spring and stop on the unsprung mass), the wheel spin on its tread spring (and its
-    /// low-speed damping), the
+    /// low-speed damping and its rolling resistance near rest), the
     /// tread's relaxation at 60 m/s, and the steering's stop, damping and friction band.
     pub fn fastest_rate_per_s(&self) -> f64 {
         let t = &self.tyres;
         let s = &self.suspension;
         let mut rate: f64 = 0.0;
-        let peak_load = 4.0 * t.model.nominal_load_n;
+        // Three times the heaviest static load: a hard landing; RK4's stability limit (2.8)
+        // leaves room for brief peaks beyond it.
+        let heaviest = s
+            .corners
+            .iter()
+            .fold(0.0f64, |m, c| m.max(c.static_tyre_load_n));
+        let peak_load = 3.0 * heaviest;
         for c in &s.corners {
             let k = t.vertical_rate_n_per_m + c.spring_rate_n_per_m + s.stop_rate_n_per_m;
             let m = c.unsprung_mass_kg;
@@ -129,7 +142,9 @@ impl Model {
         let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
         // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
         let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
-        rate = rate.max(2.0 * spin);
+        let rolling = t.rolling_resistance * peak_load * t.radius_m * t.radius_m
+            / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * t.spin_inertia_kgm2);
+        rate = rate.max(2.0 * spin).max(rolling);
         let relax = 60.0 / t.lateral_relaxation_m.min(t.longitudinal_relaxation_m);
         rate = rate.max(relax);
         let st = &self.steering;
@@ -327,6 +342,27 @@ impl Model {
         for (i, c) in self.suspension.corners.iter().enumerate() {
             let deflection = c.static_tyre_load_n / self.tyres.vertical_rate_n_per_m;
             st.0[SPIN + i] = speed_mps / self.tyres.rolling_radius_m(deflection);
+        }
+        st
+    }
+
+    /// The vehicle at rest on the ground's tangent plane at (x, y): body Z along the ground
+    /// normal n there, body X the heading `heading_rad` projected on the plane, the CG at
+    /// (x, y, z(x, y)) + n h_s, suspension and tyres at their level-ground static values. On a
+    /// slope that is near, not at, equilibrium (the weight's share across the slope still has to
+    /// be taken up by the tyres and the suspension): let it settle before measuring.
+    pub fn resting_state(&self, x_m: f64, y_m: f64, heading_rad: f64) -> State {
+        let mut st = self.static_state(x_m, y_m, heading_rad, 0.0);
+        let level_height = st.position_m().z;
+        let ground = self.terrain.sample(x_m, y_m);
+        let n = ground.normal;
+        let h = DVec3::new(math::cos(heading_rad), math::sin(heading_rad), 0.0);
+        let ex = (h - n * h.dot(n)).normalize();
+        let ey = n.cross(ex);
+        st.set_orientation(DQuat::from_mat3(&DMat3::from_cols(ex, ey, n)));
+        st.set_position_m(DVec3::new(x_m, y_m, ground.height_m) + n * level_height);
+        for i in 0..4 {
+            st.0[SPIN + i] = 0.0;
         }
         st
     }

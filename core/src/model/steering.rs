@@ -7,7 +7,7 @@
 //! referred to the road wheels (the vehicle data's `steering_*` fields).
 //!
 //! ```text
-//! J delta'' = sum_{FL,FR} M_kp,i  -  c delta'  -  T_f clamp(delta' / eps, -1, 1)  +  M_stop
+//! J delta'' = sum_{FL,FR} M_kp,i  -  c delta'  -  T_f tanh(delta' / eps)  +  M_stop
 //! M_kp,i    = e_kp,i . ((C_i - K_i) x F_i + Mz_i n_i)
 //! M_stop    = -k_stop (delta - delta_lock sgn delta)   beyond the lock, else 0
 //! ```
@@ -26,8 +26,12 @@
 //!   (Fz_R - Fz_L)(r_s sin nu + t_m sin sigma) cos delta; and the lift of both wheels,
 //!   (Fz_L + Fz_R)(t_m sin nu - r_s sin sigma) sin delta (derivable as -dU/d delta from the
 //!   contact's height as it turns about the tilted axis).
-//! - Friction has a null band eps ([`FRICTION_NULL_BAND_RADPS`]), HVE's Eq. 36: viscous below
-//!   it, Coulomb above, so that the steering can come to rest without chattering.
+//! - Friction has a null band eps ([`FRICTION_NULL_BAND_RADPS`]) as in HVE's Eq. 36 (viscous
+//!   below it, Coulomb above, so that the steering can come to rest without chattering), in a
+//!   smooth form: HVE's piecewise-linear band has a kink at +-eps, and each time the steer rate
+//!   crosses it a fixed-step RK4 loses its order (measured: the error of a 1 s run stopped
+//!   falling as dt was halved); tanh has the same slope T_f / eps at rest and the same limit
+//!   above the band, and keeps the right-hand side smooth.
 //!
 //! On a cross-slope the tyres hold the car up the slope with a lateral force Fy > 0 (to the
 //! left); acting a trail behind the kingpins it turns the free wheels to the right, downhill:
@@ -100,7 +104,7 @@ impl SteeringSystem {
         if self.mode == Steering::Held {
             return 0.0;
         }
-        let friction = self.friction_nm * (rate / FRICTION_NULL_BAND_RADPS).clamp(-1.0, 1.0);
+        let friction = self.friction_nm * math::tanh(rate / FRICTION_NULL_BAND_RADPS);
         let mut stop = 0.0;
         if delta > self.lock_rad {
             stop = -STOP_RATE_NM_PER_RAD * (delta - self.lock_rad);

@@ -87,7 +87,13 @@ pub const LOW_SPEED_MPS: f64 = 2.0;
 /// Time constant with which the tread's deflections relax while the wheel is off the ground, s.
 pub const AIRBORNE_RELAXATION_S: f64 = 0.01;
 /// Wheel speed over which the rolling resistance's direction changes sign smoothly, m/s.
-pub const ROLLING_RESISTANCE_SMOOTHING_MPS: f64 = 0.05;
+///
+/// The smaller it is, the closer the resistance comes to a breakaway force at rest (a car on a
+/// slight grade stays put), and the stiffer the wheel's spin becomes near rest (the rate
+/// f Fz R_e^2 / (V_rr J_w), counted in [`super::Model::fastest_rate_per_s`]). At 0.02 m/s a
+/// C-class car left across a 1:6 slope rolls at about 0.4 mm/s under the tiny spin torque of
+/// its cambered tyres' aligning moments.
+pub const ROLLING_RESISTANCE_SMOOTHING_MPS: f64 = 0.02;
 /// The largest |u_x| / sigma_x used for the longitudinal slip (|kappa| up to 22).
 pub const MAX_LONGITUDINAL_SLIP_RATIO: f64 = 0.999;
 

@@ -1,0 +1,306 @@
+//! The vehicle model against analytic cases: rest, static loads, coasting, energy, the
+//! integrator's order, rest on a cross-slope.
+
+use errant_core::model::{Model, State, FL, RL};
+use errant_core::scenario::Steering;
+use errant_core::terrain::{MedianParams, Terrain};
+use errant_core::vehicle::{presets, VehicleParams};
+use errant_core::GRAVITY_MPS2;
+
+const DT_S: f64 = 0.001;
+
+fn c_class() -> VehicleParams {
+    presets::by_name("c_class_hatchback").unwrap().params
+}
+
+/// Flat ground everywhere (depth 0).
+fn flat() -> Terrain {
+    Terrain::new(&MedianParams {
+        depth_m: 0.0,
+        barrier: false,
+        ..MedianParams::PAPER
+    })
+    .unwrap()
+}
+
+fn advance(model: &Model, state: &mut State, seconds: f64) {
+    let steps = (seconds / DT_S).round() as u32;
+    for k in 0..steps {
+        model.step(state, DT_S, k + 1).unwrap();
+    }
+}
+
+/// At rest on flat ground, from the static state: nothing moves (bound: 1 micrometre and
+/// 1 micrometre per second after 10 s, rounding only), with the steering free or held.
+#[test]
+fn at_rest_on_flat_ground_it_stays_at_rest() {
+    for steering in [Steering::Free, Steering::Held] {
+        let model = Model::new(&c_class(), &flat(), steering);
+        let start = model.static_state(0.0, 0.0, 0.0, 0.0);
+        let mut s = start;
+        advance(&model, &mut s, 10.0);
+        let moved = (s.position_m() - start.position_m()).length();
+        assert!(moved < 1e-6, "{steering:?}: moved {moved} m");
+        assert!(s.velocity_mps().length() < 1e-6);
+        assert!(s.steer_rad().abs() < 1e-9);
+    }
+}
+
+/// Dropped from 2 cm above its static height (springs at their static length, so the tyres
+/// start in the air), it settles to the loads that statics gives: the four tyres carry m g,
+/// each axle its share m_s g b / L + m_u g (the sprung CG's lever rule); each tyre is deflected
+/// by its load over its rate, and each spring by its static load over its rate (s = 0).
+/// Tolerance: 1e-6 relative on the loads after 8 s of damped settling (the motion's residue).
+#[test]
+fn it_settles_to_the_static_loads_and_deflections() {
+    let p = c_class();
+    let model = Model::new(&p, &flat(), Steering::Held);
+    let mut s = model.static_state(0.0, 0.0, 0.0, 0.0);
+    let mut raised = s.position_m();
+    raised.z += 0.02;
+    s.set_position_m(raised);
+    advance(&model, &mut s, 8.0);
+    let eval = model.evaluate(&s);
+    let m = p.whole_vehicle().mass_kg;
+    let total: f64 = eval.wheels.iter().map(|w| w.fz_n).sum();
+    assert!(((total - m * GRAVITY_MPS2) / (m * GRAVITY_MPS2)).abs() < 1e-6);
+    let l = p.wheelbase_m;
+    let a = p.sprung_cg_to_front_axle_m;
+    let front =
+        p.sprung_mass_kg * GRAVITY_MPS2 * (l - a) / l + p.front_unsprung_mass_kg * GRAVITY_MPS2;
+    let rear = p.sprung_mass_kg * GRAVITY_MPS2 * a / l + p.rear_unsprung_mass_kg * GRAVITY_MPS2;
+    for (corner, axle_load) in [(FL, front), (RL, rear)] {
+        for i in [corner, corner + 1] {
+            let fz = eval.wheels[i].fz_n;
+            assert!(
+                ((fz - 0.5 * axle_load) / axle_load).abs() < 1e-6,
+                "corner {i}: {fz}"
+            );
+            let deflection = eval.wheels[i].deflection_m;
+            let expected = 0.5 * axle_load / p.tyre_vertical_rate_n_per_m;
+            assert!(
+                (deflection - expected).abs() < 1e-8,
+                "corner {i}: {deflection} vs {expected}"
+            );
+            assert!(
+                s.suspension_m(i).abs() < 1e-7,
+                "corner {i}: s = {}",
+                s.suspension_m(i)
+            );
+        }
+    }
+}
+
+/// Coasting straight on flat ground at 60 km/h for 10 s, controls released: it stays straight
+/// (lateral drift under 1 cm, heading under 0.01 deg, as the issue asks) and slows as rolling
+/// resistance and drag say. The reference is the one-dimensional balance
+/// m_eff dv/dt = -(f m g R_e / r_l + rho/2 C_d A v^2), m_eff = m + 4 J / (R_e r_l): in steady
+/// free rolling each wheel's spin balances the tyre's force on the loaded radius r_l against
+/// the rolling-resistance moment f Fz R_e, and its spin inertia adds to the mass through
+/// v = Omega R_e. Integrated here with RK4 at 1 ms. Tolerance on the speed lost: 0.5 %
+/// (the tread's small transient, the front/rear load split of R_e / r_l, pitch from drag).
+#[test]
+fn coasting_straight_it_stays_straight_and_slows_as_resistance_says() {
+    let p = c_class();
+    for steering in [Steering::Free, Steering::Held] {
+        let model = Model::new(&p, &flat(), steering);
+        let v0 = 60.0 / 3.6;
+        let mut s = model.static_state(0.0, 0.0, 0.0, v0);
+        advance(&model, &mut s, 10.0);
+        let drift = s.position_m().y;
+        assert!(drift.abs() < 0.01, "{steering:?}: lateral drift {drift} m");
+        let (_, _, yaw) = errant_core::model::body::euler_angles(s.orientation());
+        assert!(
+            yaw.abs().to_degrees() < 0.01,
+            "{steering:?}: heading {yaw} rad"
+        );
+
+        let m = p.whole_vehicle().mass_kg;
+        let r0 = p.tyre_unloaded_radius_m;
+        let mean_deflection = m * GRAVITY_MPS2 / 4.0 / p.tyre_vertical_rate_n_per_m;
+        let r_e = r0 - mean_deflection / 3.0;
+        let r_l = r0 - mean_deflection;
+        let m_eff = m + 4.0 * p.wheel_spin_inertia_kgm2 / (r_e * r_l);
+        let drag = 0.5 * 1.225 * p.drag_coefficient * p.frontal_area_m2;
+        let rolling = p.rolling_resistance_coefficient * m * GRAVITY_MPS2 * r_e / r_l;
+        let accel = |v: f64| -(rolling + drag * v * v) / m_eff;
+        let mut v = v0;
+        for _ in 0..10_000 {
+            let k1 = accel(v);
+            let k2 = accel(v + 0.5 * DT_S * k1);
+            let k3 = accel(v + 0.5 * DT_S * k2);
+            let k4 = accel(v + DT_S * k3);
+            v += DT_S / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        let lost = v0 - s.velocity_mps().length();
+        let expected = v0 - v;
+        println!("{steering:?}: speed lost {lost:.5} m/s, reference {expected:.5} m/s");
+        assert!(
+            ((lost - expected) / expected).abs() < 0.005,
+            "{steering:?}: {lost} vs {expected}"
+        );
+    }
+}
+
+/// Dropped 3 cm with every damper off (suspension, tyre, steering), no rolling resistance, no
+/// drag: the mechanical energy (kinetic + gravity + suspension and tyre springs) stays within
+/// 0.1 % of the drop's potential energy m g h over 3 s of bouncing. What may leave it is the
+/// tread's tangential springs (left out of the sum) and their low-speed damping, excited by the
+/// small fore-aft motion of the contacts as the body pitches.
+#[test]
+fn a_drop_with_damping_off_conserves_energy() {
+    let mut p = c_class();
+    p.front_damping_ns_per_m = 0.0;
+    p.rear_damping_ns_per_m = 0.0;
+    p.tyre_vertical_damping_ns_per_m = 0.0;
+    p.rolling_resistance_coefficient = 0.0;
+    p.drag_coefficient = 0.0;
+    p.validate().unwrap();
+    let model = Model::new(&p, &flat(), Steering::Held);
+    let mut s = model.static_state(0.0, 0.0, 0.0, 0.0);
+    let mut raised = s.position_m();
+    let h = 0.03;
+    raised.z += h;
+    s.set_position_m(raised);
+    let e0 = model.energy_j(&s);
+    let scale = p.whole_vehicle().mass_kg * GRAVITY_MPS2 * h;
+    let mut worst: f64 = 0.0;
+    for k in 0..3000 {
+        model.step(&mut s, DT_S, k + 1).unwrap();
+        worst = worst.max((model.energy_j(&s) - e0).abs() / scale);
+    }
+    println!("worst energy drift {worst:.3e} of m g h");
+    assert!(worst < 1e-3, "energy drift {worst}");
+    // It did bounce: the body went below its start by more than the drop's half.
+    assert!(s.position_m().z < raised.z);
+}
+
+/// The error of a 1 s run at dt against one at dt / 8, for dt = 4, 2, 1 ms: RK4's order 4 shows
+/// as a ratio of 16 per halving when the motion is smooth. Case: on flat ground at 60 km/h with
+/// the free steering at 2 deg and the body given a roll rate of 0.1 rad/s and a yaw rate of
+/// 0.2 rad/s: the body yaws, rolls and the steering swings back, with no terrain break and no
+/// stop reached. Bound: observed order above 3.5.
+#[test]
+fn halving_dt_shows_fourth_order() {
+    let model = Model::new(&c_class(), &flat(), Steering::Free);
+    let mut start = model.static_state(0.0, 0.0, 0.0, 60.0 / 3.6);
+    start.0[25] = 2f64.to_radians();
+    start.set_angular_velocity_radps(glam::DVec3::new(0.1, 0.0, 0.2));
+    let run = |dt: f64| {
+        let mut s = start;
+        let n = (1.0 / dt).round() as u32;
+        for k in 0..n {
+            model.step(&mut s, dt, k + 1).unwrap();
+        }
+        s
+    };
+    let reference = run(0.000125);
+    let error = |s: &State| {
+        let dp = (s.position_m() - reference.position_m()).length();
+        let dv = (s.velocity_mps() - reference.velocity_mps()).length();
+        dp + dv
+    };
+    let errors: Vec<f64> = [0.004, 0.002, 0.001]
+        .iter()
+        .map(|&dt| error(&run(dt)))
+        .collect();
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        println!("errors {:.3e} -> {:.3e}: order {order:.2}", w[0], w[1]);
+        assert!(order > 3.5, "observed order {order}");
+    }
+}
+
+/// A wide 1:6 slope, planar under the car: 100 m wide, 10 m deep.
+fn slope_1_6() -> Terrain {
+    Terrain::new(&MedianParams {
+        width_m: 200.0,
+        depth_m: 10.0,
+        slope: 6.0,
+        far_slope: 6.0,
+        barrier: false,
+        barrier_offset_m: 0.0,
+    })
+    .unwrap()
+}
+
+/// The suspension's and tyres' give in roll on a cross-slope of angle theta, rad. Each corner
+/// slides along the body's Z and passes the tyre's moment about the wheel centre to the body,
+/// so the roll centre is on the ground: the sprung weight's component across the slope acts at
+/// the sprung CG height h_s against the suspension's roll stiffness K_s = sum (k t^2 / 2 + K_bar),
+/// and the whole weight's component at the CG height h against the tyres' K_t = sum k_t t^2 / 2;
+/// each less the weight's own tipping moment.
+fn roll_give_rad(p: &VehicleParams, theta: f64) -> f64 {
+    let g = GRAVITY_MPS2;
+    let arm = p.sprung_cg_height_m;
+    let k_s = p.front_spring_rate_n_per_m * p.front_track_m.powi(2) / 2.0
+        + p.front_antiroll_nm_per_rad
+        + p.rear_spring_rate_n_per_m * p.rear_track_m.powi(2) / 2.0
+        + p.rear_antiroll_nm_per_rad;
+    let ms = p.sprung_mass_kg;
+    let susp = ms * g * theta.sin() * arm / (k_s - ms * g * theta.cos() * arm);
+    let whole = p.whole_vehicle();
+    let k_t =
+        p.tyre_vertical_rate_n_per_m * (p.front_track_m.powi(2) + p.rear_track_m.powi(2)) / 2.0;
+    let h = whole.cg_height_m;
+    let tyre = whole.mass_kg * g * theta.sin() * h / (k_t - whole.mass_kg * g * theta.cos() * h);
+    susp + tyre
+}
+
+/// Left at rest across a 1:6 slope (heading along the slope's contour) with the steering held,
+/// settled for 3 s: its roll is the slope's angle plus the give of the suspension and tyres, the
+/// body leaning further downhill (reference: [`roll_give_rad`], a static lever balance;
+/// tolerance 15 % of the give, for the tyres' lateral deflection and the load shift that the
+/// balance leaves out). It then creeps less than 1 cm in 10 s (the issue's bound).
+#[test]
+fn at_rest_across_a_1_in_6_slope_it_leans_and_holds() {
+    let p = c_class();
+    let theta = (1.0f64 / 6.0).atan();
+    let model = Model::new(&p, &slope_1_6(), Steering::Held);
+    let mut s = model.resting_state(0.0, 70.0, 0.0);
+    advance(&model, &mut s, 3.0);
+    let (roll, _, _) = errant_core::model::body::euler_angles(s.orientation());
+    let give = roll - theta;
+    let expected = roll_give_rad(&p, theta);
+    println!(
+        "roll {:.3} deg = slope {:.3} + give {:.3} (reference {:.3})",
+        roll.to_degrees(),
+        theta.to_degrees(),
+        give.to_degrees(),
+        expected.to_degrees()
+    );
+    assert!(
+        ((give - expected) / expected).abs() < 0.15,
+        "give {give} vs {expected}"
+    );
+    let settled = s.position_m();
+    advance(&model, &mut s, 10.0);
+    let creep = (s.position_m() - settled).length();
+    println!("creep in 10 s: {creep:.2e} m");
+    assert!(creep < 0.01, "crept {creep} m");
+}
+
+/// The same with the steering free: the tyres' uphill lateral force acts a trail behind the
+/// kingpins, the only centring at rest is the kingpin geometry's (here slightly negative) and
+/// the steering's friction (21.75 N m) is less than that moment, so the wheels turn downhill
+/// (delta < 0) and, free to roll, the car rolls away down the slope. A real tyre at rest resists
+/// being turned with its bore (turn-slip) torque, which this tyre model does not have: see the
+/// issue note. The test checks the direction and that it is the steering that lets it go (the
+/// held car above stays).
+#[test]
+fn at_rest_across_a_1_in_6_slope_free_steering_turns_downhill() {
+    let model = Model::new(&c_class(), &slope_1_6(), Steering::Free);
+    let mut s = model.resting_state(0.0, 70.0, 0.0);
+    let start = s.position_m();
+    advance(&model, &mut s, 1.0);
+    let steer_1s = s.steer_rad().to_degrees();
+    advance(&model, &mut s, 4.0);
+    let moved = s.position_m() - start;
+    println!(
+        "free: steer {steer_1s:.2} deg after 1 s, {:.2} deg after 5 s; moved {:.2} m downhill",
+        s.steer_rad().to_degrees(),
+        -moved.y
+    );
+    assert!(steer_1s < -1.0, "steer after 1 s: {steer_1s} deg");
+    assert!(moved.y < -0.1, "moved {moved:?}");
+}

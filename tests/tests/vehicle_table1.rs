@@ -1,0 +1,129 @@
+//! The pre-collision stage against the paper's Table 1: the yaw-increase rate
+//! (theta1 - alpha) / alpha and the roll change at contact, for the C-class and the pickup on all
+//! three slopes and angles, with the steering free (the paper's "controls released") and held.
+//! `cargo test -p errant-tests --test vehicle_table1 -- --nocapture` prints the whole table
+//! (speed change too), ours beside the paper's.
+//!
+//! The tolerances are stated per row and per median shape; the gaps they allow are the measured
+//! ones, discussed in the issue note.
+
+use errant_core::paper::{self, Table1};
+use errant_core::run::{self, End};
+use errant_core::scenario::{Scenario, Steering};
+use errant_core::vehicle::presets;
+
+/// Free steering on the 1:5 and 1:6 medians: the yaw-increase rate within 10 % of the paper's
+/// (measured: within 4 % for the C-class, 9 % for the pickup).
+const YAW_REL_TOL_SLOPED: f64 = 0.10;
+/// Free steering on the flat-bottomed 1:4 median: ours is above the paper's by 15-30 % in all
+/// six columns (the vehicle keeps more of the yaw it took on the slope while it crosses the
+/// 7.6 m flat bottom); pinned as a range so that a change shows.
+const YAW_RATIO_FLAT_BOTTOM: (f64, f64) = (1.10, 1.35);
+/// Roll change on the 1:5 and 1:6 medians: within 1.25 deg of the paper's (measured: 0.75 deg
+/// C-class, 1.2 deg pickup at 1:5 15 deg, 0.35 deg at 1:6).
+const ROLL_TOL_SLOPED_DEG: f64 = 1.25;
+/// Roll change on the 1:4 median (flat bottom: roll has levelled out and swung past zero):
+/// ours is 1.2-2.6 deg further negative than the paper's -0.3 to -1.1 deg.
+const ROLL_GAP_FLAT_BOTTOM_DEG: (f64, f64) = (-3.0, -1.0);
+/// Held steering: the yaw increase is at most 35 % of the paper's in every column (measured
+/// 3-25 %): without the free steering the vehicle does not turn downhill as the paper's did.
+const HELD_YAW_FRACTION_MAX: f64 = 0.35;
+
+struct Column {
+    yaw_increase: f64,
+    speed_change: f64,
+    roll_change_deg: f64,
+}
+
+fn run_column(table: &Table1, slope: f64, angle: f64, steering: Steering) -> Column {
+    let preset = presets::by_name(table.preset).unwrap();
+    let mut scenario = Scenario::paper_case(preset, slope, angle);
+    scenario.controls.steering = steering;
+    let r = run::pre_collision(&scenario, |_| {}).unwrap();
+    assert_eq!(
+        r.end,
+        End::BarrierContact,
+        "{} 1:{slope} {angle}",
+        table.preset
+    );
+    let c = r.contact.unwrap();
+    Column {
+        yaw_increase: (-c.heading_deg - angle) / angle,
+        speed_change: c.forward_speed_mps / (paper::SPEED_KMH / 3.6) - 1.0,
+        roll_change_deg: c.roll_deg - r.start.roll_deg,
+    }
+}
+
+#[test]
+fn free_steering_reproduces_table_1_yaw_and_roll() {
+    for table in &paper::TABLE1 {
+        println!("{} (ours / paper), steering free", table.preset);
+        for (si, &slope) in paper::SLOPES.iter().enumerate() {
+            for (ai, &angle) in paper::ANGLES_DEG.iter().enumerate() {
+                let i = Table1::index(si, ai);
+                let c = run_column(table, slope, angle, Steering::Free);
+                let (yaw_p, roll_p) = (table.yaw_increase_rate[i], table.roll_change_deg[i]);
+                println!(
+                    "  1:{slope} {angle:>2} deg  yaw increase {:.3} / {yaw_p:.3}  speed change \
+                     {:+.4} / {:+.4}  roll change {:+.2} / {roll_p:+.2} deg",
+                    c.yaw_increase,
+                    c.speed_change,
+                    table.longitudinal_speed_change_rate[i],
+                    c.roll_change_deg,
+                );
+                if slope == 4.0 {
+                    let ratio = c.yaw_increase / yaw_p;
+                    assert!(
+                        ratio > YAW_RATIO_FLAT_BOTTOM.0 && ratio < YAW_RATIO_FLAT_BOTTOM.1,
+                        "{} 1:4 {angle}: yaw ratio {ratio}",
+                        table.preset
+                    );
+                    let gap = c.roll_change_deg - roll_p;
+                    assert!(
+                        gap > ROLL_GAP_FLAT_BOTTOM_DEG.0 && gap < ROLL_GAP_FLAT_BOTTOM_DEG.1,
+                        "{} 1:4 {angle}: roll gap {gap}",
+                        table.preset
+                    );
+                } else {
+                    let rel = (c.yaw_increase - yaw_p) / yaw_p;
+                    assert!(
+                        rel.abs() < YAW_REL_TOL_SLOPED,
+                        "{} 1:{slope} {angle}: yaw {} vs {yaw_p}",
+                        table.preset,
+                        c.yaw_increase
+                    );
+                    assert!(
+                        (c.roll_change_deg - roll_p).abs() < ROLL_TOL_SLOPED_DEG,
+                        "{} 1:{slope} {angle}: roll {} vs {roll_p}",
+                        table.preset,
+                        c.roll_change_deg
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn held_steering_gives_a_fraction_of_table_1_yaw() {
+    for table in &paper::TABLE1 {
+        println!("{} (ours / paper), steering held", table.preset);
+        for (si, &slope) in paper::SLOPES.iter().enumerate() {
+            for (ai, &angle) in paper::ANGLES_DEG.iter().enumerate() {
+                let i = Table1::index(si, ai);
+                let c = run_column(table, slope, angle, Steering::Held);
+                let yaw_p = table.yaw_increase_rate[i];
+                println!(
+                    "  1:{slope} {angle:>2} deg  yaw increase {:.3} / {yaw_p:.3} ({:.0} %)  roll \
+                     change {:+.2} / {:+.2} deg",
+                    c.yaw_increase,
+                    100.0 * c.yaw_increase / yaw_p,
+                    c.roll_change_deg,
+                    table.roll_change_deg[i],
+                );
+                assert!(c.yaw_increase < HELD_YAW_FRACTION_MAX * yaw_p);
+                assert!(c.yaw_increase > 0.0, "it still turns downhill a little");
+            }
+        }
+    }
+}
