@@ -1,0 +1,161 @@
+//! The pre-collision run: how it starts, what ends it, its samples, its determinism and its
+//! errors.
+
+use errant_core::model::{Model, FR};
+use errant_core::run::{self, End, Sample, Trajectory};
+use errant_core::scenario::{Scenario, Steering};
+use errant_core::terrain::{MedianParams, Terrain};
+use errant_core::vehicle::presets;
+use errant_core::Error;
+
+fn run_collecting(s: &Scenario) -> (run::PreCollision, Vec<Sample>) {
+    let mut samples = Vec::new();
+    let r = run::pre_collision(s, |x| samples.push(*x)).unwrap();
+    (r, samples)
+}
+
+/// The start (model.md section 1): heading -angle, speed as given, right-front wheel centre at
+/// the first point of the edge's rounding, every wheel rolling freely, at rest vertically.
+#[test]
+fn the_run_starts_at_the_edge_at_speed_and_heading() {
+    let s = Scenario::paper_default();
+    let terrain = Terrain::new(&s.median).unwrap();
+    let model = Model::new(&s.vehicle, &terrain, Steering::Free);
+    let st = model.start_state(s.encroachment.speed_mps(), s.encroachment.heading_rad());
+    let rf = model.wheel_centre_m(&st, FR);
+    let expected_y = terrain.entry_edge_y_m() + 0.5 * terrain.rounding_m();
+    assert!((rf.y - expected_y).abs() < 1e-12);
+    let sample = Sample::of(&st, 0.0);
+    assert!((sample.heading_deg + 10.0).abs() < 1e-12);
+    assert!((sample.speed_mps - 60.0 / 3.6).abs() < 1e-12);
+    assert!(sample.roll_deg.abs() < 1e-12 && sample.pitch_deg.abs() < 1e-12);
+    // Static: the derivative of every velocity is (near) zero but for the slowing forces.
+    let mut dx = [0.0; errant_core::model::STATE_LEN];
+    model.derivative(&st.0, &mut dx);
+    let vertical_accel = dx[9];
+    assert!(vertical_accel.abs() < 1e-3, "vertical acceleration {vertical_accel}");
+}
+
+/// Barrier contact: the contact state is the one at which the right-front wheel centre is on
+/// the barrier face, to 10 micrometres (the partial last step's linear interpolation).
+#[test]
+fn barrier_contact_puts_the_right_front_wheel_centre_on_the_face() {
+    let s = Scenario::paper_default();
+    let (r, samples) = run_collecting(&s);
+    assert_eq!(r.end, End::BarrierContact);
+    let c = r.contact.unwrap();
+    let terrain = Terrain::new(&s.median).unwrap();
+    let model = Model::new(&s.vehicle, &terrain, Steering::Free);
+    let rf = model.wheel_centre_m(&c.state, FR);
+    assert!(rf.y.abs() < 1e-5, "right-front wheel centre at y = {}", rf.y);
+    assert!((c.time_s - r.end_time_s).abs() < 1e-12);
+    // The last sample is the contact; the earlier ones sit on the 10 ms grid.
+    let last = samples.last().unwrap();
+    assert_eq!(last.t_s, c.time_s);
+    for (k, smp) in samples[..samples.len() - 1].iter().enumerate() {
+        assert!((smp.t_s - 0.01 * k as f64).abs() < 1e-9, "sample {k} at {}", smp.t_s);
+    }
+}
+
+/// Without a barrier the vehicle crosses the median and leaves it over the far edge.
+#[test]
+fn without_a_barrier_it_exits_the_median() {
+    let mut s = Scenario::paper_default();
+    s.median.barrier = false;
+    let (r, samples) = run_collecting(&s);
+    assert_eq!(r.end, End::ExitedMedian);
+    assert!(r.contact.is_none());
+    let last = samples.last().unwrap();
+    assert!(last.y_m < -0.5 * s.median.width_m, "CG at y = {}", last.y_m);
+}
+
+/// On flat ground at 3 km/h the rolling resistance brings it to rest: `stopped`, once the speed
+/// has stayed under 0.1 m/s for 1 s.
+#[test]
+fn at_walking_pace_on_flat_ground_it_stops() {
+    let mut s = Scenario::paper_default();
+    s.median = MedianParams {
+        depth_m: 0.0,
+        barrier: false,
+        ..MedianParams::PAPER
+    };
+    s.encroachment.speed_kmh = 3.0;
+    s.encroachment.angle_deg = 1.0;
+    let (r, samples) = run_collecting(&s);
+    assert_eq!(r.end, End::Stopped);
+    let last = samples.last().unwrap();
+    assert!(last.speed_mps < 0.1);
+    // Decelerating at about f g = 0.12 m/s^2 from 0.83 m/s: 6-7 s, plus the second at rest.
+    assert!(r.end_time_s > 5.0 && r.end_time_s < 10.0, "stopped at {}", r.end_time_s);
+}
+
+/// A short time bound ends the run with `time_limit` at exactly that time.
+#[test]
+fn the_time_bound_ends_the_run() {
+    let mut s = Scenario::paper_default();
+    s.solver.max_time_s = 1.5;
+    let (r, samples) = run_collecting(&s);
+    assert_eq!(r.end, End::TimeLimit);
+    assert!((r.end_time_s - 1.5).abs() < 1e-9);
+    assert_eq!(samples.len(), 151);
+}
+
+/// A full-size pickup into a 1:1, 5 m deep median at 60 km/h and 15 deg rolls over.
+#[test]
+fn a_pickup_into_a_1_in_1_median_rolls_over() {
+    let mut s = Scenario::paper_case(presets::by_name("full_size_pickup").unwrap(), 1.0, 15.0);
+    s.median = MedianParams {
+        width_m: 40.0,
+        depth_m: 5.0,
+        slope: 1.0,
+        far_slope: 1.0,
+        barrier: false,
+        barrier_offset_m: 0.0,
+    };
+    let (r, samples) = run_collecting(&s);
+    assert_eq!(r.end, End::Rollover);
+    assert!(samples.last().unwrap().roll_deg.abs() > 90.0);
+}
+
+/// The same scenario gives the same bits, twice over.
+#[test]
+fn a_run_is_a_pure_function_of_its_scenario() {
+    let s = Scenario::paper_default();
+    let (a, sa) = run_collecting(&s);
+    let (b, sb) = run_collecting(&s);
+    assert_eq!(a.last.0.map(f64::to_bits), b.last.0.map(f64::to_bits));
+    assert_eq!(sa, sb);
+}
+
+/// A step too coarse for the vehicle's fastest mode is refused, naming `solver.dt_s` and the
+/// largest step accepted.
+#[test]
+fn a_step_too_coarse_for_the_vehicle_is_refused() {
+    let mut s = Scenario::paper_default();
+    s.solver.dt_s = 0.005;
+    s.solver.sample_interval_s = 0.01;
+    match run::pre_collision(&s, |_| {}) {
+        Err(Error::OutOfRange { field, max, .. }) => {
+            assert_eq!(field, "solver.dt_s");
+            assert!(max > 0.001 && max < 0.005, "largest step {max}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+/// The recorder thins by halves when full, keeps the samples evenly spaced, and keeps the last.
+#[test]
+fn the_trajectory_buffer_thins_evenly_and_keeps_the_last_sample() {
+    let mut t: Trajectory<8> = Trajectory::new();
+    let sample = |k: u32| Sample {
+        t_s: k as f64,
+        ..Sample::default()
+    };
+    for k in 0..20 {
+        t.push(&sample(k));
+    }
+    t.finish(&sample(20));
+    let times: Vec<f64> = t.samples().iter().map(|s| s.t_s).collect();
+    assert_eq!(t.stride(), 4);
+    assert_eq!(times, vec![0.0, 4.0, 8.0, 12.0, 16.0, 20.0]);
+}
