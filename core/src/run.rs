@@ -259,6 +259,23 @@ pub fn pre_collision<F: FnMut(&Sample)>(
     })
 }
 
+/// Runs the pre-collision stage of `scenario` into `trajectory`: every sample offered to it,
+/// and the run's last one kept whatever thinning dropped (see [`Trajectory`]).
+pub fn record<const CAP: usize>(
+    scenario: &Scenario,
+    trajectory: &mut Trajectory<CAP>,
+) -> Result<PreCollision, Error> {
+    let mut last = None;
+    let result = pre_collision(scenario, |s| {
+        trajectory.push(s);
+        last = Some(*s);
+    })?;
+    if let Some(s) = last {
+        trajectory.finish(&s);
+    }
+    Ok(result)
+}
+
 /// Samples in a fixed-capacity buffer of `CAP`. When it is full, every other sample is dropped
 /// and the stride doubles (so the kept samples stay evenly spaced, at twice the interval); the
 /// final sample of a run is always kept ([`Trajectory::finish`]).

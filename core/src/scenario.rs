@@ -1,7 +1,7 @@
 //! A scenario: everything one run depends on, checked. A run is a pure function of it.
 //!
 //! The defaults are the paper's C-class hatchback on the 1:6 median at 60 km/h and 10 deg
-//! ([`Scenario::PAPER_DEFAULT`]). Every field is SI inside; the JSON names carry the unit
+//! ([`Scenario::paper_default`]). Every field is SI inside; the JSON names carry the unit
 //! (`speed_kmh`, `angle_deg`, `dt_s`); see [`crate::config::scenario`] for the JSON form.
 
 use crate::error::{check_range as check, Error};

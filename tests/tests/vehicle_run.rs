@@ -33,7 +33,10 @@ fn the_run_starts_at_the_edge_at_speed_and_heading() {
     let mut dx = [0.0; errant_core::model::STATE_LEN];
     model.derivative(&st.0, &mut dx);
     let vertical_accel = dx[9];
-    assert!(vertical_accel.abs() < 1e-3, "vertical acceleration {vertical_accel}");
+    assert!(
+        vertical_accel.abs() < 1e-3,
+        "vertical acceleration {vertical_accel}"
+    );
 }
 
 /// Barrier contact: the contact state is the one at which the right-front wheel centre is on
@@ -47,13 +50,21 @@ fn barrier_contact_puts_the_right_front_wheel_centre_on_the_face() {
     let terrain = Terrain::new(&s.median).unwrap();
     let model = Model::new(&s.vehicle, &terrain, Steering::Free);
     let rf = model.wheel_centre_m(&c.state, FR);
-    assert!(rf.y.abs() < 1e-5, "right-front wheel centre at y = {}", rf.y);
+    assert!(
+        rf.y.abs() < 1e-5,
+        "right-front wheel centre at y = {}",
+        rf.y
+    );
     assert!((c.time_s - r.end_time_s).abs() < 1e-12);
     // The last sample is the contact; the earlier ones sit on the 10 ms grid.
     let last = samples.last().unwrap();
     assert_eq!(last.t_s, c.time_s);
     for (k, smp) in samples[..samples.len() - 1].iter().enumerate() {
-        assert!((smp.t_s - 0.01 * k as f64).abs() < 1e-9, "sample {k} at {}", smp.t_s);
+        assert!(
+            (smp.t_s - 0.01 * k as f64).abs() < 1e-9,
+            "sample {k} at {}",
+            smp.t_s
+        );
     }
 }
 
@@ -86,7 +97,11 @@ fn at_walking_pace_on_flat_ground_it_stops() {
     let last = samples.last().unwrap();
     assert!(last.speed_mps < 0.1);
     // Decelerating at about f g = 0.12 m/s^2 from 0.83 m/s: 6-7 s, plus the second at rest.
-    assert!(r.end_time_s > 5.0 && r.end_time_s < 10.0, "stopped at {}", r.end_time_s);
+    assert!(
+        r.end_time_s > 5.0 && r.end_time_s < 10.0,
+        "stopped at {}",
+        r.end_time_s
+    );
 }
 
 /// A short time bound ends the run with `time_limit` at exactly that time.

@@ -3,11 +3,12 @@
 //! All JSON is read and written by the core's own serde-json-core layer (`errant_core::config`),
 //! the same format the browser and the firmware use.
 
-use std::io::{self, BufRead, Write};
+use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
 
 use errant_core::config::{self, write, RawImpactCase};
-use errant_core::{impact, paper, vehicle, VERSION};
+use errant_core::run::{self, Trajectory};
+use errant_core::{impact, paper, vehicle, Error, VERSION};
 
 const HELP: &str = "\
 errant — an errant vehicle in a sloped highway median (Olatunbosun et al. 2018)
@@ -16,6 +17,9 @@ USAGE:
     cargo errant <COMMAND>
 
 COMMANDS:
+    run         Run one scenario from the median edge to barrier contact (or another end):
+                reads a scenario JSON object from FILE or stdin, writes the result as one JSON
+                object. `cargo errant run --help` for the scenario and the result.
     vehicles    Print the vehicle presets as a JSON array: every parameter under its
                 unit-suffixed name, the whole-vehicle figures (mass_kg, yaw_inertia_kgm2,
                 cg_to_front_axle_m, cg_height_m) and the source of every number.
@@ -25,7 +29,7 @@ COMMANDS:
                 its yaw-increase and speed-change rows: psi = -alpha (1 + yaw increase),
                 speed v0 (1 + speed change), velocity along the heading, no yaw rate) solved
                 here, our energy-loss ratio and mu/mu0 beside the paper's.
-    help        Print this help.    (also -h, --help)
+    help        Print this help.    (also -h, --help; `help run` for `run`)
     version     Print the version.  (also -V, --version)
 
 IMPACT INPUT (one object per line; units in the names):
@@ -63,22 +67,78 @@ IMPACT OUTPUT (one object per line):
     A bad line gives {\"version\", \"error\": <message>, \"field\": <path>} on its own line; the
     other lines still solve. Exit status 2 if any line failed, else 0.
 
-EXAMPLE:
+EXAMPLES:
+    echo '{}' | cargo errant run -
     echo '{\"heading_deg\": -20, \"velocity_mps\": [15.7, -5.7]}' | cargo errant impact
+";
+
+const RUN_HELP: &str = "\
+USAGE:
+    cargo errant run [FILE]     (FILE `-` or absent: stdin)
+
+Runs the pre-collision stage of one scenario: the vehicle crosses the median edge with the
+controls released and is stepped until its right-front wheel centre reaches the barrier face
+(or it leaves the median, stops, rolls over, or the time bound passes).
+
+SCENARIO (one JSON object; every field optional, a null reads as absent; units in the names):
+    vehicle        {\"preset\"?, <any parameter of `errant vehicles`>?, \"mass_kg\"?,
+                    \"yaw_inertia_kgm2\"?, \"cg_to_front_axle_m\"?}
+                   preset: c_class_hatchback (default), d_class_sedan, e_class_sedan,
+                   full_size_pickup; given fields override the preset's (see `errant help`).
+    median         {\"width_m\": 22.86 [1, 200], \"depth_m\": 1.905 [0, 20],
+                    \"slope\": 6 [1, 100] (1:N), \"far_slope\": = slope [1, 100],
+                    \"barrier\": true, \"barrier_offset_m\": 0 (on the flat bottom)}
+    encroachment   {\"speed_kmh\": 60 [1, 200], \"angle_deg\": 10 [0.5, 60]}
+    controls       {\"steering\": \"free\" (let go, default) | \"held\" (straight ahead)}
+    impact         {\"impulse_ratio\": 0.3 [0, 10], \"restitution\": absent = Eq. 19 [0, 1],
+                    \"barrier_mass_kg\": 1e7, \"barrier_yaw_inertia_kgm2\": 1e7 [1, 1e15]}
+    solver         {\"dt_s\": 0.001 [1e-4, 0.005], \"max_time_s\": 20 [0.01, 120],
+                    \"sample_interval_s\": 0.01 [dt_s, 10], a whole number of steps}
+                   dt_s must also resolve the vehicle's fastest mode (the run names
+                   solver.dt_s with the largest step it accepts otherwise).
+    The values shown are the defaults: `{}` is the paper's C-class hatchback on the 1:6
+    median at 60 km/h and 10 deg with the steering let go.
+
+RESULT (one JSON object on stdout):
+    version, scenario (as understood, every default filled in, same shape as the input;
+    vehicle: preset and every parameter), end (barrier_contact | exited_median | stopped |
+    rollover | time_limit), contact (null, or at barrier contact: time_s, x_m, y_m,
+    heading_deg, speed_mps, velocity_mps [vx, vy], forward_speed_mps, yaw_rate_radps,
+    roll_deg, pitch_deg, steer_deg), steps, end_time_s, trajectory {t_s, x_m, y_m, z_m,
+    roll_deg, pitch_deg, heading_deg, speed_mps}: columns of one length, a sample every
+    sample_interval_s from t = 0 and the last state (at most 2048 samples; a longer run is
+    thinned to every 2nd, 4th, ... sample, the last kept).
+    A bad scenario or a failed run writes {\"version\", \"error\": <message>, \"field\": <path>}
+    on stdout and the message on stderr, exit status 2.
+
+EXAMPLE:
+    echo '{\"median\": {\"slope\": 4}, \"encroachment\": {\"angle_deg\": 20}}' | cargo errant run
 ";
 
 /// Output buffer for one JSON document, bytes (the preset array is about 60 KiB).
 const OUTPUT_CAPACITY: usize = 1 << 18;
 
+/// Largest output buffer `run` grows to, bytes: far above a full trajectory (2048 samples of 8
+/// columns, about 0.5 MiB), so reaching it means something else is wrong.
+const RUN_OUTPUT_LIMIT: usize = 1 << 26;
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let wants_help = args.iter().any(|a| a == "-h" || a == "--help");
     let command = match args.first().map(String::as_str) {
+        Some("run") if wants_help => "run-help",
+        Some("help") if args.get(1).is_some_and(|a| a == "run") => "run-help",
         _ if wants_help => "help",
         Some(c) => c,
         None => "help",
     };
     match command {
+        "run-help" => {
+            println!("errant {VERSION}: run");
+            print!("{RUN_HELP}");
+            ExitCode::SUCCESS
+        }
+        "run" => run_scenario(&args[1..]),
         "help" | "-h" | "--help" => {
             println!("errant {VERSION}");
             print!("{HELP}");
@@ -158,6 +218,76 @@ fn impact_lines() -> ExitCode {
         ExitCode::from(2)
     } else {
         ExitCode::SUCCESS
+    }
+}
+
+/// Reads the scenario text of `errant run [FILE]` (`-` or no argument: stdin).
+fn read_scenario(args: &[String]) -> Result<Vec<u8>, String> {
+    match args {
+        [] => read_stdin(),
+        [path] if path == "-" => read_stdin(),
+        [path] if path.starts_with('-') => Err(format!(
+            "unknown option `{path}`; try `cargo errant run --help`"
+        )),
+        [path] => std::fs::read(path).map_err(|e| format!("reading {path}: {e}")),
+        [_, extra, ..] => Err(format!(
+            "unexpected argument `{extra}`: `run` reads one scenario; try `cargo errant run --help`"
+        )),
+    }
+}
+
+fn read_stdin() -> Result<Vec<u8>, String> {
+    let mut text = Vec::new();
+    io::stdin()
+        .lock()
+        .read_to_end(&mut text)
+        .map_err(|e| format!("reading stdin: {e}"))?;
+    Ok(text)
+}
+
+/// Parses, runs and writes one scenario into a buffer grown until the result fits.
+fn run_one(text: &[u8]) -> Result<Vec<u8>, Error> {
+    let scenario = config::scenario::parse_scenario(text)?;
+    let mut trajectory: Box<Trajectory<{ write::TRAJECTORY_CAPACITY }>> = Box::default();
+    let result = run::record(&scenario, &mut *trajectory)?;
+    let mut buf = vec![0u8; OUTPUT_CAPACITY];
+    loop {
+        match write::write_run(&scenario, &result, trajectory.samples(), &mut buf) {
+            Ok(n) => {
+                buf.truncate(n);
+                return Ok(buf);
+            }
+            Err(Error::BufferFull { .. }) if buf.len() < RUN_OUTPUT_LIMIT => {
+                let grown = 2 * buf.len();
+                buf.resize(grown, 0);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+fn run_scenario(args: &[String]) -> ExitCode {
+    let text = match read_scenario(args) {
+        Ok(t) => t,
+        Err(message) => {
+            eprintln!("errant: {message}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut out = io::stdout().lock();
+    match run_one(&text) {
+        Ok(json) => match emit(&mut out, &json) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(_) => ExitCode::FAILURE,
+        },
+        Err(e) => {
+            eprintln!("errant: {e}");
+            let mut buf = vec![0u8; 1024];
+            if let Ok(n) = write::write_error(&e, &mut buf) {
+                let _ = emit(&mut out, &buf[..n]);
+            }
+            ExitCode::from(2)
+        }
     }
 }
 

@@ -1,4 +1,9 @@
 //! Writing the output objects as JSON into a caller's buffer (serde-json-core, no allocation).
+//!
+//! The objects: one impact case ([`ImpactJson`]), one run ([`RunJson`], with the scenario as
+//! understood, [`ScenarioJson`], and the trajectory as columns), the presets
+//! ([`write_presets`]) and an error ([`write_error`]). Nothing is copied into an intermediate
+//! buffer: each object serializes straight from the core's own types.
 
 use core::fmt::Write as _;
 
@@ -8,6 +13,8 @@ use serde::Serialize;
 use super::impact::ImpactCase;
 use crate::error::Error;
 use crate::impact::ImpactReport;
+use crate::run::{Contact, PreCollision, Sample};
+use crate::scenario::Scenario;
 use crate::vehicle::{presets::Preset, SourceKind, VehicleParams, PRESETS};
 use crate::VERSION;
 
@@ -186,4 +193,251 @@ impl Serialize for PresetsJson {
 /// Writes the array of all presets.
 pub fn write_presets(buf: &mut [u8]) -> Result<usize, Error> {
     to_slice(&PresetsJson, buf, "vehicles")
+}
+
+/// Capacity of the trajectory that [`RunJson`]'s callers record (the CLI's), samples.
+///
+/// The default run is 20 s sampled every 10 ms: 2001 samples with t = 0 and the end. 2048 is the
+/// power of two above, 128 KiB of [`Sample`]s. A longer run, or a finer sample interval, is
+/// thinned by [`Trajectory`](crate::run::Trajectory)'s rule (every other sample dropped, the
+/// stride doubled, the final sample kept); the `t_s` column then shows the wider spacing.
+pub const TRAJECTORY_CAPACITY: usize = 2048;
+
+// The default scenario's trajectory fits without thinning.
+const _: () = assert!(
+    TRAJECTORY_CAPACITY as f64
+        >= Scenario::DEFAULT_SOLVER.max_time_s / Scenario::DEFAULT_SOLVER.sample_interval_s + 1.0
+);
+
+/// Reads one field of a [`Sample`]: a trajectory column's accessor.
+pub type SampleField = fn(&Sample) -> f64;
+
+/// The trajectory's columns in output order: the JSON name and the [`Sample`] field it holds.
+pub const TRAJECTORY_COLUMNS: [(&str, SampleField); 8] = [
+    ("t_s", |s| s.t_s),
+    ("x_m", |s| s.x_m),
+    ("y_m", |s| s.y_m),
+    ("z_m", |s| s.z_m),
+    ("roll_deg", |s| s.roll_deg),
+    ("pitch_deg", |s| s.pitch_deg),
+    ("heading_deg", |s| s.heading_deg),
+    ("speed_mps", |s| s.speed_mps),
+];
+
+/// One column of the trajectory: an array of one field of every sample, read from the slice.
+struct Column<'a> {
+    samples: &'a [Sample],
+    field: SampleField,
+}
+
+impl Serialize for Column<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.samples.iter().map(self.field))
+    }
+}
+
+/// `{"t_s": [...], "x_m": [...], ...}`: every column of [`TRAJECTORY_COLUMNS`], one length.
+struct TrajectoryJson<'a>(&'a [Sample]);
+
+impl Serialize for TrajectoryJson<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(TRAJECTORY_COLUMNS.len()))?;
+        for (name, field) in TRAJECTORY_COLUMNS {
+            map.serialize_entry(
+                name,
+                &Column {
+                    samples: self.0,
+                    field,
+                },
+            )?;
+        }
+        map.end()
+    }
+}
+
+/// The vehicle of a scenario: its preset's name and the value of every parameter
+/// ([`VehicleParams::FIELDS`]), overrides applied; read back, it gives the same parameters.
+struct ScenarioVehicleJson<'a>(&'a Scenario);
+
+impl Serialize for ScenarioVehicleJson<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(VehicleParams::FIELDS.len() + 1))?;
+        map.serialize_entry("preset", self.0.preset.name)?;
+        for (spec, value) in VehicleParams::FIELDS.iter().zip(self.0.vehicle.values()) {
+            map.serialize_entry(spec.name, &value)?;
+        }
+        map.end()
+    }
+}
+
+#[derive(Serialize)]
+struct MedianJson {
+    width_m: f64,
+    depth_m: f64,
+    slope: f64,
+    far_slope: f64,
+    barrier: bool,
+    barrier_offset_m: f64,
+}
+
+#[derive(Serialize)]
+struct EncroachmentJson {
+    speed_kmh: f64,
+    angle_deg: f64,
+}
+
+#[derive(Serialize)]
+struct ControlsJson {
+    steering: &'static str,
+}
+
+#[derive(Serialize)]
+struct ImpactOptionsJson {
+    impulse_ratio: f64,
+    restitution: Option<f64>,
+    barrier_mass_kg: f64,
+    barrier_yaw_inertia_kgm2: f64,
+}
+
+#[derive(Serialize)]
+struct SolverJson {
+    dt_s: f64,
+    max_time_s: f64,
+    sample_interval_s: f64,
+}
+
+/// A scenario as understood, every default filled in, in the shape of the input
+/// ([`crate::config::scenario`]): `vehicle` (`preset` and every parameter), `median`,
+/// `encroachment`, `controls`, `impact` (`restitution` `null` for Eq. 19) and `solver`. Read
+/// back, it gives the same scenario.
+pub struct ScenarioJson<'a>(pub &'a Scenario);
+
+impl Serialize for ScenarioJson<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let s = self.0;
+        let (m, e, i, v) = (&s.median, &s.encroachment, &s.impact, &s.solver);
+        let mut map = serializer.serialize_map(Some(6))?;
+        map.serialize_entry("vehicle", &ScenarioVehicleJson(s))?;
+        map.serialize_entry(
+            "median",
+            &MedianJson {
+                width_m: m.width_m,
+                depth_m: m.depth_m,
+                slope: m.slope,
+                far_slope: m.far_slope,
+                barrier: m.barrier,
+                barrier_offset_m: m.barrier_offset_m,
+            },
+        )?;
+        map.serialize_entry(
+            "encroachment",
+            &EncroachmentJson {
+                speed_kmh: e.speed_kmh,
+                angle_deg: e.angle_deg,
+            },
+        )?;
+        map.serialize_entry(
+            "controls",
+            &ControlsJson {
+                steering: s.controls.steering.name(),
+            },
+        )?;
+        map.serialize_entry(
+            "impact",
+            &ImpactOptionsJson {
+                impulse_ratio: i.impulse_ratio,
+                restitution: i.restitution,
+                barrier_mass_kg: i.barrier_mass_kg,
+                barrier_yaw_inertia_kgm2: i.barrier_yaw_inertia_kgm2,
+            },
+        )?;
+        map.serialize_entry(
+            "solver",
+            &SolverJson {
+                dt_s: v.dt_s,
+                max_time_s: v.max_time_s,
+                sample_interval_s: v.sample_interval_s,
+            },
+        )?;
+        map.end()
+    }
+}
+
+/// The vehicle at barrier contact (every field of [`Contact`] but the raw state).
+#[derive(Serialize)]
+struct ContactJson {
+    time_s: f64,
+    x_m: f64,
+    y_m: f64,
+    heading_deg: f64,
+    speed_mps: f64,
+    velocity_mps: [f64; 2],
+    forward_speed_mps: f64,
+    yaw_rate_radps: f64,
+    roll_deg: f64,
+    pitch_deg: f64,
+    steer_deg: f64,
+}
+
+impl ContactJson {
+    fn new(c: &Contact) -> ContactJson {
+        ContactJson {
+            time_s: c.time_s,
+            x_m: c.x_m,
+            y_m: c.y_m,
+            heading_deg: c.heading_deg,
+            speed_mps: c.speed_mps,
+            velocity_mps: c.velocity_mps,
+            forward_speed_mps: c.forward_speed_mps,
+            yaw_rate_radps: c.yaw_rate_radps,
+            roll_deg: c.roll_deg,
+            pitch_deg: c.pitch_deg,
+            steer_deg: c.steer_deg,
+        }
+    }
+}
+
+/// The output object of one run (`errant run`):
+/// `{"version", "scenario", "end", "contact", "steps", "end_time_s", "trajectory"}`.
+///
+/// `scenario` is [`ScenarioJson`]; `end` is [`End::name`](crate::run::End::name); `contact` is
+/// `null` unless the run ended at the barrier, else `{"time_s", "x_m", "y_m", "heading_deg",
+/// "speed_mps", "velocity_mps": [vx, vy], "forward_speed_mps", "yaw_rate_radps", "roll_deg",
+/// "pitch_deg", "steer_deg"}`; `trajectory` holds the columns of [`TRAJECTORY_COLUMNS`], arrays
+/// of one length, from the samples given.
+#[derive(Serialize)]
+pub struct RunJson<'a> {
+    version: &'a str,
+    scenario: ScenarioJson<'a>,
+    end: &'a str,
+    contact: Option<ContactJson>,
+    steps: u32,
+    end_time_s: f64,
+    trajectory: TrajectoryJson<'a>,
+}
+
+impl<'a> RunJson<'a> {
+    /// The JSON view of a run of `scenario` that ended as `run` and recorded `samples`.
+    pub fn new(scenario: &'a Scenario, run: &PreCollision, samples: &'a [Sample]) -> RunJson<'a> {
+        RunJson {
+            version: VERSION,
+            scenario: ScenarioJson(scenario),
+            end: run.end.name(),
+            contact: run.contact.as_ref().map(ContactJson::new),
+            steps: run.steps,
+            end_time_s: run.end_time_s,
+            trajectory: TrajectoryJson(samples),
+        }
+    }
+}
+
+/// Writes the [`RunJson`] of a run into `buf`; the bytes written, or [`Error::BufferFull`]
+/// (field `"run"`) when it does not fit.
+pub fn write_run(
+    scenario: &Scenario,
+    run: &PreCollision,
+    samples: &[Sample],
+    buf: &mut [u8],
+) -> Result<usize, Error> {
+    to_slice(&RunJson::new(scenario, run, samples), buf, "run")
 }

@@ -1,0 +1,480 @@
+//! The JSON layer of `errant run`: a scenario object in, a checked scenario with every default
+//! filled in, every bad input named by its field; a run written out as one JSON object that
+//! reads back to the same numbers.
+//!
+//! The binary itself is not run here: `CARGO_BIN_EXE_errant` exists only inside errant-core's
+//! own package, and building it from this test (a nested `cargo`) would wait on the build
+//! directory's lock that the running `cargo test` holds. The binary's `run` is a thin shell over
+//! `parse_scenario`, `run::pre_collision`, a `Trajectory` and `write_run`, which these tests
+//! drive the same way.
+
+use errant_core::config::scenario::{parse_scenario, RawScenario};
+use errant_core::config::write::{self, ScenarioJson, TRAJECTORY_CAPACITY, TRAJECTORY_COLUMNS};
+use errant_core::config::{self};
+use errant_core::run::{self, End, PreCollision, Trajectory};
+use errant_core::scenario::{Scenario, Steering};
+use errant_core::terrain::MedianParams;
+use errant_core::vehicle::presets;
+use errant_core::{Error, VERSION};
+use serde_json::Value;
+
+fn scenario(text: &str) -> Result<Scenario, Error> {
+    parse_scenario(text.as_bytes())
+}
+
+fn error_of(text: &str) -> Error {
+    scenario(text).expect_err(text)
+}
+
+/// Runs `scenario` as the CLI does: every sample offered to a trajectory, the last one kept.
+fn run_recorded(scenario: &Scenario) -> (PreCollision, Box<Trajectory<{ TRAJECTORY_CAPACITY }>>) {
+    let mut trajectory: Box<Trajectory<{ TRAJECTORY_CAPACITY }>> = Box::default();
+    let result = run::record(scenario, &mut *trajectory).expect("the run succeeds");
+    (result, trajectory)
+}
+
+fn written(scenario: &Scenario, result: &PreCollision, trajectory: &[run::Sample]) -> Vec<u8> {
+    let mut buf = vec![0u8; 1 << 20];
+    let n = write::write_run(scenario, result, trajectory, &mut buf).expect("1 MiB is enough");
+    buf.truncate(n);
+    buf
+}
+
+fn number(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number: {v}"))
+}
+
+#[test]
+fn an_empty_object_is_the_paper_default() {
+    let s = scenario("{}").unwrap();
+    assert_eq!(s, Scenario::paper_default());
+    assert_eq!(s.preset.name, "c_class_hatchback");
+    assert_eq!(
+        s.vehicle,
+        presets::by_name("c_class_hatchback").unwrap().params
+    );
+    assert_eq!(s.median, MedianParams::PAPER);
+    assert_eq!(s.median.slope, 6.0);
+    assert_eq!(s.median.far_slope, 6.0);
+    assert!(s.median.barrier);
+    assert_eq!(s.encroachment.speed_kmh, 60.0);
+    assert_eq!(s.encroachment.angle_deg, 10.0);
+    assert_eq!(s.controls.steering, Steering::Free);
+    assert_eq!(s.impact.impulse_ratio, 0.3);
+    assert_eq!(s.impact.restitution, None);
+    assert_eq!(s.impact.barrier_mass_kg, 1e7);
+    assert_eq!(s.impact.barrier_yaw_inertia_kgm2, 1e7);
+    assert_eq!(s.solver.dt_s, 0.001);
+    assert_eq!(s.solver.max_time_s, 20.0);
+    assert_eq!(s.solver.sample_interval_s, 0.01);
+}
+
+#[test]
+fn null_reads_as_absent_and_whitespace_is_allowed() {
+    let nulls = r#"
+        {"vehicle": null, "median": {"slope": null, "barrier": null}, "encroachment": null,
+         "controls": {"steering": null}, "impact": {"restitution": null}, "solver": {}}
+    "#;
+    assert_eq!(scenario(nulls).unwrap(), Scenario::paper_default());
+}
+
+#[test]
+fn every_field_of_every_section_is_read() {
+    let s = scenario(
+        r#"{
+            "vehicle": {"preset": "full_size_pickup"},
+            "median": {"width_m": 30, "depth_m": 1.5, "slope": 5, "far_slope": 4,
+                       "barrier": true, "barrier_offset_m": 2},
+            "encroachment": {"speed_kmh": 80, "angle_deg": 25},
+            "controls": {"steering": "held"},
+            "impact": {"impulse_ratio": 0.5, "restitution": 0.2, "barrier_mass_kg": 2e6,
+                       "barrier_yaw_inertia_kgm2": 3e6},
+            "solver": {"dt_s": 0.0005, "max_time_s": 5, "sample_interval_s": 0.02}
+        }"#,
+    )
+    .unwrap();
+    assert_eq!(s.preset.name, "full_size_pickup");
+    assert_eq!(
+        s.vehicle,
+        presets::by_name("full_size_pickup").unwrap().params
+    );
+    assert_eq!(
+        s.median,
+        MedianParams {
+            width_m: 30.0,
+            depth_m: 1.5,
+            slope: 5.0,
+            far_slope: 4.0,
+            barrier: true,
+            barrier_offset_m: 2.0,
+        }
+    );
+    assert_eq!(s.encroachment.speed_kmh, 80.0);
+    assert_eq!(s.encroachment.angle_deg, 25.0);
+    assert_eq!(s.controls.steering, Steering::Held);
+    assert_eq!(s.impact.impulse_ratio, 0.5);
+    assert_eq!(s.impact.restitution, Some(0.2));
+    assert_eq!(s.impact.barrier_mass_kg, 2e6);
+    assert_eq!(s.impact.barrier_yaw_inertia_kgm2, 3e6);
+    assert_eq!(s.solver.dt_s, 0.0005);
+    assert_eq!(s.solver.max_time_s, 5.0);
+    assert_eq!(s.solver.sample_interval_s, 0.02);
+
+    let no_barrier = scenario(r#"{"median": {"barrier": false, "barrier_offset_m": 50}}"#);
+    let m = no_barrier.unwrap().median;
+    assert!(!m.barrier);
+    assert_eq!(
+        m.barrier_offset_m, 50.0,
+        "without a barrier it only needs to be finite"
+    );
+}
+
+#[test]
+fn far_slope_defaults_to_the_slope_given() {
+    let m = scenario(r#"{"median": {"slope": 4}}"#).unwrap().median;
+    assert_eq!((m.slope, m.far_slope), (4.0, 4.0));
+    let m = scenario(r#"{"median": {"slope": 4, "far_slope": 5}}"#)
+        .unwrap()
+        .median;
+    assert_eq!((m.slope, m.far_slope), (4.0, 5.0));
+    let m = scenario(r#"{"median": {"far_slope": 5}}"#).unwrap().median;
+    assert_eq!((m.slope, m.far_slope), (6.0, 5.0));
+}
+
+#[test]
+fn an_unknown_field_is_named_with_its_section() {
+    for (text, scope) in [
+        (r#"{"bogus": 1}"#, ""),
+        (r#"{"vehicle": {"bogus": 1}}"#, "vehicle"),
+        (r#"{"median": {"slope": 5, "bogus": 1}}"#, "median"),
+        (r#"{"encroachment": {"bogus": 1}}"#, "encroachment"),
+        (r#"{"controls": {"bogus": "free"}}"#, "controls"),
+        (r#"{"impact": {"bogus": 1}}"#, "impact"),
+        (r#"{"solver": {"bogus": 1}}"#, "solver"),
+    ] {
+        match error_of(text) {
+            Error::UnknownField { scope: s, name } => {
+                assert_eq!((s, name.as_str()), (scope, "bogus"), "{text}")
+            }
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    assert_eq!(
+        error_of(r#"{"median": {"bogus": 1}}"#).to_string(),
+        "unknown field `bogus` in median"
+    );
+    assert_eq!(
+        error_of(r#"{"speed_kmh": 60}"#).to_string(),
+        "unknown field `speed_kmh` at the top level"
+    );
+}
+
+#[test]
+fn a_wrong_type_is_named_by_its_path() {
+    for (text, field) in [
+        (r#"{"solver": {"dt_s": "fast"}}"#, "solver.dt_s"),
+        (r#"{"median": {"barrier": 1}}"#, "median.barrier"),
+        (r#"{"median": {"slope": true}}"#, "median.slope"),
+        (r#"{"median": 6}"#, "median"),
+        (
+            r#"{"encroachment": {"angle_deg": [10]}}"#,
+            "encroachment.angle_deg",
+        ),
+        (r#"{"controls": {"steering": 1}}"#, "controls.steering"),
+        (
+            r#"{"impact": {"restitution": "eq19"}}"#,
+            "impact.restitution",
+        ),
+        (r#"{"vehicle": {"mass_kg": "heavy"}}"#, "vehicle.mass_kg"),
+    ] {
+        match error_of(text) {
+            Error::Json { field: f, .. } => assert_eq!(f, field, "{text}"),
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    let message = error_of(r#"{"solver": {"dt_s": "fast"}}"#).to_string();
+    assert!(
+        message.starts_with("invalid JSON at solver.dt_s: "),
+        "{message}"
+    );
+    assert_eq!(
+        error_of("{} {}"),
+        Error::Json {
+            field: "",
+            reason: "trailing characters after the object"
+        }
+    );
+}
+
+#[test]
+fn out_of_range_values_are_named_with_their_range() {
+    let range = |text: &str| match error_of(text) {
+        Error::OutOfRange {
+            field,
+            value,
+            min,
+            max,
+        } => (field, value, min, max),
+        other => panic!("{text}: {other:?}"),
+    };
+    assert_eq!(
+        range(r#"{"encroachment": {"speed_kmh": 250}}"#),
+        ("encroachment.speed_kmh", 250.0, 1.0, 200.0)
+    );
+    assert_eq!(
+        range(r#"{"encroachment": {"angle_deg": 0}}"#),
+        ("encroachment.angle_deg", 0.0, 0.5, 60.0)
+    );
+    assert_eq!(
+        range(r#"{"median": {"slope": 0.5}}"#),
+        ("median.slope", 0.5, 1.0, 100.0)
+    );
+    assert_eq!(
+        range(r#"{"median": {"slope": 5, "far_slope": 200}}"#),
+        ("median.far_slope", 200.0, 1.0, 100.0)
+    );
+    assert_eq!(
+        range(r#"{"solver": {"dt_s": 0.01}}"#),
+        ("solver.dt_s", 0.01, 1e-4, 0.005)
+    );
+    assert_eq!(
+        range(r#"{"solver": {"max_time_s": 500}}"#),
+        ("solver.max_time_s", 500.0, 0.01, 120.0)
+    );
+    assert_eq!(
+        range(r#"{"impact": {"restitution": 1.5}}"#),
+        ("impact.restitution", 1.5, 0.0, 1.0)
+    );
+    assert_eq!(
+        range(r#"{"impact": {"barrier_mass_kg": 0}}"#),
+        ("impact.barrier_mass_kg", 0.0, 1.0, 1e15)
+    );
+    assert_eq!(
+        error_of(r#"{"encroachment": {"speed_kmh": 250}}"#).to_string(),
+        "encroachment.speed_kmh = 250.0 is out of range [1.0, 200.0]"
+    );
+
+    assert_eq!(
+        error_of(r#"{"solver": {"dt_s": 0.001, "sample_interval_s": 0.0015}}"#),
+        Error::Inconsistent {
+            field: "solver.sample_interval_s",
+            reason: "must be a whole number of steps (a multiple of solver.dt_s)",
+        }
+    );
+    assert_eq!(
+        range(r#"{"solver": {"dt_s": 0.002, "sample_interval_s": 0.001}}"#),
+        ("solver.sample_interval_s", 0.001, 0.002, 10.0),
+        "the interval is at least one step"
+    );
+
+    assert_eq!(
+        error_of(r#"{"controls": {"steering": "loose"}}"#),
+        Error::UnknownName {
+            field: "controls.steering",
+            accepted: "free, held",
+        }
+    );
+    assert_eq!(
+        error_of(r#"{"controls": {"steering": "loose"}}"#).to_string(),
+        "controls.steering: unknown name; accepted: free, held"
+    );
+    assert_eq!(
+        error_of(r#"{"vehicle": {"preset": "tank"}}"#).field(),
+        "vehicle.preset"
+    );
+    assert_eq!(
+        error_of(r#"{"vehicle": {"wheelbase_m": 0.1}}"#).field(),
+        "vehicle.wheelbase_m"
+    );
+}
+
+#[test]
+fn vehicle_overrides_reach_the_scenario() {
+    let s = scenario(
+        r#"{"vehicle": {"preset": "d_class_sedan", "steering_ratio": 17, "mass_kg": 2000}}"#,
+    )
+    .unwrap();
+    let base = presets::by_name("d_class_sedan").unwrap().params;
+    assert_eq!(s.preset.name, "d_class_sedan");
+    assert_eq!(s.vehicle.steering_ratio, 17.0);
+    // mass_kg is the whole vehicle's: the sprung mass takes the rest, the unsprung masses stay.
+    assert_eq!(
+        s.vehicle.sprung_mass_kg,
+        2000.0 - (base.front_unsprung_mass_kg + base.rear_unsprung_mass_kg)
+    );
+    assert_eq!(
+        s.vehicle.front_unsprung_mass_kg,
+        base.front_unsprung_mass_kg
+    );
+    assert_eq!(s.vehicle.front_track_m, base.front_track_m);
+    assert_ne!(base.steering_ratio, 17.0, "the override changed something");
+    // The rest of the scenario keeps its defaults.
+    assert_eq!(s.median, MedianParams::PAPER);
+}
+
+#[test]
+fn the_raw_scenario_keeps_what_was_written() {
+    let raw = config::parse::<RawScenario>(br#"{"median": {"slope": 4}, "controls": {}}"#).unwrap();
+    assert_eq!(raw.median.unwrap().slope, Some(4.0));
+    assert_eq!(raw.median.unwrap().far_slope, None);
+    assert_eq!(raw.controls.unwrap().steering, None);
+    assert!(raw.vehicle.is_none() && raw.solver.is_none());
+}
+
+#[test]
+fn the_written_scenario_reads_back_to_the_same_scenario() {
+    for text in [
+        "{}",
+        r#"{"vehicle": {"preset": "e_class_sedan", "mass_kg": 1900, "cg_to_front_axle_m": 1.3},
+            "median": {"slope": 5, "far_slope": 4, "barrier_offset_m": 1.5},
+            "encroachment": {"speed_kmh": 72.5, "angle_deg": 17.25},
+            "controls": {"steering": "held"},
+            "impact": {"impulse_ratio": 0.45, "restitution": 0.12, "barrier_mass_kg": 5e5},
+            "solver": {"dt_s": 0.0005, "max_time_s": 3, "sample_interval_s": 0.005}}"#,
+    ] {
+        let s = scenario(text).unwrap();
+        let mut buf = [0u8; 8192];
+        let n = write::to_slice(&ScenarioJson(&s), &mut buf, "scenario").unwrap();
+        let again = parse_scenario(&buf[..n]).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(again, s, "{}", core::str::from_utf8(&buf[..n]).unwrap());
+    }
+}
+
+#[test]
+fn a_written_run_parses_back_with_every_field() {
+    let s = Scenario::paper_default();
+    let (result, trajectory) = run_recorded(&s);
+    assert_eq!(
+        result.end,
+        End::BarrierContact,
+        "the paper's case reaches the barrier"
+    );
+    let samples = trajectory.samples();
+    let json: Value = serde_json::from_slice(&written(&s, &result, samples)).unwrap();
+
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    let mut expected = vec![
+        "version",
+        "scenario",
+        "end",
+        "contact",
+        "steps",
+        "end_time_s",
+        "trajectory",
+    ];
+    expected.sort_unstable();
+    assert_eq!(keys, expected, "serde_json's map is sorted");
+    assert_eq!(json["version"], VERSION);
+    assert_eq!(json["end"], "barrier_contact");
+    assert_eq!(json["steps"], result.steps);
+    assert_eq!(number(&json, "end_time_s"), result.end_time_s);
+
+    let contact = result.contact.unwrap();
+    let c = &json["contact"];
+    assert_eq!(c.as_object().unwrap().len(), 11, "{c}");
+    for (key, value) in [
+        ("time_s", contact.time_s),
+        ("x_m", contact.x_m),
+        ("y_m", contact.y_m),
+        ("heading_deg", contact.heading_deg),
+        ("speed_mps", contact.speed_mps),
+        ("forward_speed_mps", contact.forward_speed_mps),
+        ("yaw_rate_radps", contact.yaw_rate_radps),
+        ("roll_deg", contact.roll_deg),
+        ("pitch_deg", contact.pitch_deg),
+        ("steer_deg", contact.steer_deg),
+    ] {
+        assert_eq!(number(c, key), value, "contact.{key}");
+    }
+    let v = c["velocity_mps"].as_array().unwrap();
+    assert_eq!(v.len(), 2);
+    assert_eq!(v[0].as_f64(), Some(contact.velocity_mps[0]));
+    assert_eq!(v[1].as_f64(), Some(contact.velocity_mps[1]));
+
+    let t = json["trajectory"].as_object().unwrap();
+    assert_eq!(t.len(), TRAJECTORY_COLUMNS.len());
+    for (name, field) in TRAJECTORY_COLUMNS {
+        let column = t[name]
+            .as_array()
+            .unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(column.len(), samples.len(), "{name}");
+        for (k, (x, sample)) in column.iter().zip(samples).enumerate() {
+            assert_eq!(x.as_f64(), Some(field(sample)), "{name}[{k}]");
+        }
+    }
+    // t = 0 to contact every 10 ms, then the contact itself.
+    let t_s = t["t_s"].as_array().unwrap();
+    assert_eq!(t_s[0].as_f64(), Some(0.0));
+    assert_eq!(t_s.last().unwrap().as_f64(), Some(contact.time_s));
+    assert_eq!(samples.len() as f64, (contact.time_s / 0.01).floor() + 2.0);
+    for (k, t) in t_s[..t_s.len() - 1].iter().enumerate() {
+        // The run's clock is step * dt; a sample every 10 steps.
+        assert_eq!(t.as_f64(), Some((10 * k) as f64 * 0.001), "t_s[{k}]");
+    }
+
+    let sc = &json["scenario"];
+    assert_eq!(sc["vehicle"]["preset"], "c_class_hatchback");
+    assert_eq!(sc["median"]["far_slope"].as_f64(), Some(6.0));
+    assert_eq!(sc["controls"]["steering"], "free");
+    assert!(
+        sc["impact"]["restitution"].is_null(),
+        "absent restitution: Eq. 19"
+    );
+    assert_eq!(sc["solver"]["dt_s"].as_f64(), Some(0.001));
+    // Re-serialized by serde_json, the echoed scenario reads back through the core.
+    let echoed = serde_json::to_vec(sc).unwrap();
+    assert_eq!(parse_scenario(&echoed).unwrap(), s);
+}
+
+#[test]
+fn a_run_that_misses_the_barrier_writes_a_null_contact() {
+    let s = scenario(r#"{"solver": {"max_time_s": 0.5}, "impact": {"restitution": 0.2}}"#).unwrap();
+    let (result, trajectory) = run_recorded(&s);
+    assert_eq!(result.end, End::TimeLimit);
+    assert_eq!(result.steps, 500);
+    let json: Value = serde_json::from_slice(&written(&s, &result, trajectory.samples())).unwrap();
+    assert_eq!(json["end"], "time_limit");
+    assert!(json["contact"].is_null(), "{}", json["contact"]);
+    assert_eq!(json["steps"], 500);
+    assert_eq!(
+        json["scenario"]["impact"]["restitution"].as_f64(),
+        Some(0.2)
+    );
+    // 0, 0.01, ..., 0.5: the end falls on the sample grid, so no extra sample.
+    for (name, _) in TRAJECTORY_COLUMNS {
+        assert_eq!(
+            json["trajectory"][name].as_array().unwrap().len(),
+            51,
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn a_buffer_too_small_is_buffer_full_and_never_a_cut() {
+    let s = scenario(r#"{"solver": {"max_time_s": 0.1}}"#).unwrap();
+    let (result, trajectory) = run_recorded(&s);
+    let samples = trajectory.samples();
+    let full = written(&s, &result, samples);
+    let mut buf = vec![0u8; full.len()];
+    assert_eq!(
+        write::write_run(&s, &result, samples, &mut buf),
+        Ok(full.len())
+    );
+    assert_eq!(buf, full);
+    for len in [0, 1, 64, full.len() - 1] {
+        let mut buf = vec![0u8; len];
+        assert_eq!(
+            write::write_run(&s, &result, samples, &mut buf),
+            Err(Error::BufferFull { field: "run" }),
+            "{len} bytes"
+        );
+    }
+}
