@@ -170,6 +170,33 @@ pub struct PreCollision {
     pub steps: u32,
 }
 
+/// The three Table 1 figures that the pre-collision stage alone decides (`model.md` section 5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ApproachFigures {
+    /// Increase rate of the yaw angle's magnitude, (theta1 - alpha) / alpha, theta1 = |psi| at
+    /// contact.
+    pub yaw_increase_rate: f64,
+    /// Change rate of the longitudinal speed, (V_X at contact - v0) / v0.
+    pub longitudinal_speed_change_rate: f64,
+    /// Roll at contact less roll at the edge, deg.
+    pub roll_change_deg: f64,
+}
+
+impl PreCollision {
+    /// The Table 1 figures of a run that reached the barrier (`None` otherwise), against the
+    /// encroachment of `scenario` (the one it ran).
+    pub fn approach_figures(&self, scenario: &Scenario) -> Option<ApproachFigures> {
+        let c = self.contact.as_ref()?;
+        let alpha = scenario.encroachment.angle_deg;
+        let v0 = scenario.encroachment.speed_mps();
+        Some(ApproachFigures {
+            yaw_increase_rate: (math::abs(c.heading_deg) - alpha) / alpha,
+            longitudinal_speed_change_rate: (c.forward_speed_mps - v0) / v0,
+            roll_change_deg: c.roll_deg - self.start.roll_deg,
+        })
+    }
+}
+
 /// Runs the pre-collision stage of `scenario`, handing every sample to `on_sample`.
 ///
 /// Errors: the scenario's own ([`Scenario::validate`]), a step too large for the vehicle's

@@ -46,11 +46,11 @@ fn run_column(table: &Table1, slope: f64, angle: f64, steering: Steering) -> Col
         "{} 1:{slope} {angle}",
         table.preset
     );
-    let c = r.contact.unwrap();
+    let f = r.approach_figures(&scenario).unwrap();
     Column {
-        yaw_increase: (-c.heading_deg - angle) / angle,
-        speed_change: c.forward_speed_mps / (paper::SPEED_KMH / 3.6) - 1.0,
-        roll_change_deg: c.roll_deg - r.start.roll_deg,
+        yaw_increase: f.yaw_increase_rate,
+        speed_change: f.longitudinal_speed_change_rate,
+        roll_change_deg: f.roll_change_deg,
     }
 }
 

@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use errant_core::config::{self, write, RawImpactCase};
 use errant_core::run::{self, Trajectory};
+use errant_core::scenario::{Scenario, Steering};
 use errant_core::{impact, paper, vehicle, Error, VERSION};
 
 const HELP: &str = "\
@@ -291,6 +292,55 @@ fn run_scenario(args: &[String]) -> ExitCode {
     }
 }
 
+/// Table 1's pre-collision rows: each of the paper's C-class and pickup runs to barrier contact,
+/// steering free (and held, for its yaw), ours beside the paper's.
+fn paper_approaches() -> bool {
+    println!();
+    println!("errant {VERSION}: the paper's pre-collision stage (Table 1), ours / paper");
+    println!("60 km/h from the edge, controls released; steering free (the paper's) and held");
+    let mut ok = true;
+    for table in &paper::TABLE1 {
+        let Some(preset) = vehicle::presets::by_name(table.preset) else {
+            return false;
+        };
+        println!();
+        println!("{}", preset.label);
+        println!(
+            "slope angle  yaw increase free/paper (held)  speed change free/paper  roll change free/paper (deg)"
+        );
+        for (si, &slope) in paper::SLOPES.iter().enumerate() {
+            for (ai, &alpha) in paper::ANGLES_DEG.iter().enumerate() {
+                let i = paper::Table1::index(si, ai);
+                let mut figures = [None, None];
+                for (k, steering) in [Steering::Free, Steering::Held].into_iter().enumerate() {
+                    let mut s = Scenario::paper_case(preset, slope, alpha);
+                    s.controls.steering = steering;
+                    match run::pre_collision(&s, |_| {}) {
+                        Ok(r) => figures[k] = r.approach_figures(&s),
+                        Err(e) => println!("1:{slope:.0}   {alpha:>4.0}  error: {e}"),
+                    }
+                }
+                let [Some(free), Some(held)] = figures else {
+                    println!("1:{slope:.0}   {alpha:>4.0}  no barrier contact");
+                    ok = false;
+                    continue;
+                };
+                println!(
+                    "1:{slope:.0}   {alpha:>4.0}   {:.3} / {:.3} ({:.3})           {:+.4} / {:+.4}        {:+.2} / {:+.2}",
+                    free.yaw_increase_rate,
+                    table.yaw_increase_rate[i],
+                    held.yaw_increase_rate,
+                    free.longitudinal_speed_change_rate,
+                    table.longitudinal_speed_change_rate[i],
+                    free.roll_change_deg,
+                    table.roll_change_deg[i],
+                );
+            }
+        }
+    }
+    ok
+}
+
 fn paper_collisions() -> ExitCode {
     println!("errant {VERSION}: the paper's collision stage (Table 1), ours / paper");
     let mut failed = false;
@@ -333,6 +383,9 @@ fn paper_collisions() -> ExitCode {
                 }
             }
         }
+    }
+    if !paper_approaches() {
+        failed = true;
     }
     if failed {
         ExitCode::FAILURE
