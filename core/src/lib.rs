@@ -27,8 +27,13 @@
 //!   height and unit normal anywhere.
 //! - [`tyre`]: the Magic Formula tyre (PAC2002 form): load sensitivity, combined slip, the
 //!   aligning moment.
+//! - [`model`]: the vehicle on the median: the sprung body in 6 DOF with four suspension
+//!   corners, wheel spins, the free (or held) steering, the tyres on the local ground plane
+//!   with slip relaxation; the state as one fixed-size array and `Model::step`.
 //! - [`integrator`]: the fixed-step RK4 over a fixed-size state array, and the non-finite
 //!   check that names the step.
+//! - [`scenario`]: everything one run depends on, checked; [`run`]: the run from the median
+//!   edge to barrier contact (or another end), its samples and its fixed-capacity trajectory.
 //! - [`impact`]: Brach's planar impact mechanics for the vehicle against the barrier, solved in
 //!   closed form (the shipping path), with the literal 8x8 impulse-momentum system as its
 //!   reference, restitution by the paper's Eq. 19, Brach's sliding/sticking rule, the

@@ -26,10 +26,13 @@ COMMANDS:
                 cg_to_front_axle_m, cg_height_m) and the source of every number.
     impact      Solve vehicle-on-barrier impacts (Brach's planar impact mechanics, closed form).
                 Reads JSON Lines on stdin, one case a line; writes one JSON line per case.
-    paper       The paper's collision stage: each Table 1 column's contact state (backed out of
-                its yaw-increase and speed-change rows: psi = -alpha (1 + yaw increase),
-                speed v0 (1 + speed change), velocity along the heading, no yaw rate) solved
-                here, our energy-loss ratio and mu/mu0 beside the paper's.
+    paper       The paper's Table 1, ours beside it, in two parts. The collision stage: each
+                column's contact state (backed out of its yaw-increase and speed-change rows:
+                psi = -alpha (1 + yaw increase), speed v0 (1 + speed change), velocity along
+                the heading, no yaw rate) solved here, energy-loss ratio and mu/mu0. The
+                pre-collision stage: each C-class and pickup case run from the edge to barrier
+                contact, yaw increase (steering free, and held in brackets), speed change and
+                roll change.
     help        Print this help.    (also -h, --help; `help run` for `run`)
     version     Print the version.  (also -V, --version)
 
