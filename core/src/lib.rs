@@ -48,6 +48,7 @@
 #![deny(missing_docs)]
 
 pub mod config;
+pub mod digest;
 pub mod error;
 pub mod impact;
 pub mod integrator;
@@ -56,6 +57,7 @@ pub mod model;
 pub mod paper;
 pub mod run;
 pub mod scenario;
+pub mod study;
 pub mod terrain;
 pub mod tyre;
 pub mod vehicle;

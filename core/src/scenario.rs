@@ -81,6 +81,52 @@ impl Steering {
     pub const ACCEPTED: &'static str = "free, held";
 }
 
+/// Which points of the vehicle touch the barrier (`model.md` section 7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactPoints {
+    /// The four wheel centres (the paper's assumption 2 and, most likely, its re-contact
+    /// criterion; the default): the first contact is the right-front wheel centre reaching the
+    /// face.
+    Wheels,
+    /// The body's outline, a rectangle of the vehicle's length and width around its axles (the
+    /// overhangs from the data), in the body's plane through the sprung CG: the first contact is
+    /// the right-front bumper corner, and the rear corner swings in after the impact.
+    Body,
+}
+
+impl ContactPoints {
+    /// The JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ContactPoints::Wheels => "wheels",
+            ContactPoints::Body => "body",
+        }
+    }
+
+    /// The value of a JSON name.
+    pub fn from_name(name: &str) -> Option<ContactPoints> {
+        match name {
+            "wheels" => Some(ContactPoints::Wheels),
+            "body" => Some(ContactPoints::Body),
+            _ => None,
+        }
+    }
+
+    /// The accepted names, for errors.
+    pub const ACCEPTED: &'static str = "wheels, body";
+}
+
+/// The post-collision stage's options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PostOptions {
+    /// Which points touch the barrier, for the first contact and any re-contact (default
+    /// [`ContactPoints::Wheels`]).
+    pub contact_points: ContactPoints,
+    /// Whether a re-contact is solved as a further impact and the run goes on (default false:
+    /// a re-contact ends the run, as in the paper).
+    pub solve_recontacts: bool,
+}
+
 /// The controls after the edge: all released (no throttle, no brake); the steering free or held.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls {
@@ -129,8 +175,9 @@ impl Solver {
     }
 }
 
-/// A checked scenario. Build it with [`Scenario::new`] (or from JSON through
-/// [`crate::config::scenario`]); every field is then in range and consistent.
+/// A scenario. Build one from [`Scenario::paper_default`] or [`Scenario::paper_case`] and
+/// check it with [`Scenario::validate`] (or read it from JSON through
+/// [`crate::config::scenario`], which checks it); a run checks it again.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scenario {
     /// The preset the vehicle started from.
@@ -145,6 +192,8 @@ pub struct Scenario {
     pub controls: Controls,
     /// The collision stage's options.
     pub impact: ImpactOptions,
+    /// The post-collision stage's options.
+    pub post: PostOptions,
     /// The integrator's settings.
     pub solver: Solver,
 }
@@ -166,6 +215,11 @@ impl Scenario {
         barrier_mass_kg: PAPER_BARRIER_MASS_KG,
         barrier_yaw_inertia_kgm2: PAPER_BARRIER_MASS_KG,
     };
+    /// Default post-collision options: wheel centres, a re-contact ends the run.
+    pub const DEFAULT_POST: PostOptions = PostOptions {
+        contact_points: ContactPoints::Wheels,
+        solve_recontacts: false,
+    };
     /// Default solver: 1 ms steps, 20 s at most, a sample every 10 ms.
     pub const DEFAULT_SOLVER: Solver = Solver {
         dt_s: 0.001,
@@ -184,6 +238,7 @@ impl Scenario {
             encroachment: Scenario::DEFAULT_ENCROACHMENT,
             controls: Scenario::DEFAULT_CONTROLS,
             impact: Scenario::DEFAULT_IMPACT,
+            post: Scenario::DEFAULT_POST,
             solver: Scenario::DEFAULT_SOLVER,
         }
     }
@@ -205,29 +260,6 @@ impl Scenario {
             angle_deg,
         };
         s
-    }
-
-    /// A scenario from its parts, checked (see [`Scenario::validate`]).
-    pub fn new(
-        preset: &'static Preset,
-        vehicle: VehicleParams,
-        median: MedianParams,
-        encroachment: Encroachment,
-        controls: Controls,
-        impact: ImpactOptions,
-        solver: Solver,
-    ) -> Result<Scenario, Error> {
-        let s = Scenario {
-            preset,
-            vehicle,
-            median,
-            encroachment,
-            controls,
-            impact,
-            solver,
-        };
-        s.validate()?;
-        Ok(s)
     }
 
     /// Checks every field; errors name it as in the JSON input.

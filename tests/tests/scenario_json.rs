@@ -348,8 +348,8 @@ fn a_written_run_parses_back_with_every_field() {
     let (result, trajectory) = run_recorded(&s);
     assert_eq!(
         result.end,
-        End::BarrierContact,
-        "the paper's case reaches the barrier"
+        End::BarrierRecontact,
+        "the paper's case hits the barrier and touches it again"
     );
     let samples = trajectory.samples();
     let json: Value = serde_json::from_slice(&written(&s, &result, samples)).unwrap();
@@ -365,20 +365,46 @@ fn a_written_run_parses_back_with_every_field() {
         "scenario",
         "end",
         "contact",
+        "impact",
+        "impacts",
+        "metrics",
+        "verdict",
         "steps",
         "end_time_s",
+        "digest",
         "trajectory",
     ];
     expected.sort_unstable();
     assert_eq!(keys, expected, "serde_json's map is sorted");
     assert_eq!(json["version"], VERSION);
-    assert_eq!(json["end"], "barrier_contact");
+    assert_eq!(json["end"], "barrier_recontact");
+    assert_eq!(json["impacts"], 1);
+    assert_eq!(json["digest"], format!("{:016x}", result.digest));
+    assert_eq!(json["verdict"]["verdict"], "contained");
+    assert!(json["verdict"]["edge"].is_null());
+    let m = &json["metrics"];
+    assert_eq!(m.as_object().unwrap().len(), 7, "{m}");
+    assert_eq!(
+        m["max_lateral_displacement_m"].as_f64(),
+        result.metrics.max_lateral_displacement_m
+    );
+    assert_eq!(
+        m["energy_loss_ratio"].as_f64(),
+        result.metrics.energy_loss_ratio
+    );
+    assert_eq!(m["mu_over_mu0"].as_f64(), result.metrics.mu_over_mu0);
+    let impact = result.impact.unwrap();
+    assert_eq!(
+        json["impact"]["normal_impulse_ns"].as_f64(),
+        Some(impact.report.solution.impulse_ns.y)
+    );
     assert_eq!(json["steps"], result.steps);
     assert_eq!(number(&json, "end_time_s"), result.end_time_s);
 
     let contact = result.contact.unwrap();
     let c = &json["contact"];
-    assert_eq!(c.as_object().unwrap().len(), 11, "{c}");
+    assert_eq!(c.as_object().unwrap().len(), 13, "{c}");
+    assert_eq!(c["point"], "front_right");
     for (key, value) in [
         ("time_s", contact.time_s),
         ("x_m", contact.x_m),
@@ -399,7 +425,16 @@ fn a_written_run_parses_back_with_every_field() {
     assert_eq!(v[1].as_f64(), Some(contact.velocity_mps[1]));
 
     let t = json["trajectory"].as_object().unwrap();
-    assert_eq!(t.len(), TRAJECTORY_COLUMNS.len());
+    assert_eq!(
+        t.len(),
+        TRAJECTORY_COLUMNS.len() + 1,
+        "the columns and phase"
+    );
+    let phase = t["phase"].as_array().unwrap();
+    assert_eq!(phase.len(), samples.len());
+    for (p, sample) in phase.iter().zip(samples) {
+        assert_eq!(p.as_u64(), Some(sample.phase as u64));
+    }
     for (name, field) in TRAJECTORY_COLUMNS {
         let column = t[name]
             .as_array()
@@ -409,14 +444,33 @@ fn a_written_run_parses_back_with_every_field() {
             assert_eq!(x.as_f64(), Some(field(sample)), "{name}[{k}]");
         }
     }
-    // t = 0 to contact every 10 ms, then the contact itself.
-    let t_s = t["t_s"].as_array().unwrap();
-    assert_eq!(t_s[0].as_f64(), Some(0.0));
-    assert_eq!(t_s.last().unwrap().as_f64(), Some(contact.time_s));
-    assert_eq!(samples.len() as f64, (contact.time_s / 0.01).floor() + 2.0);
-    for (k, t) in t_s[..t_s.len() - 1].iter().enumerate() {
-        // The run's clock is step * dt; a sample every 10 steps.
-        assert_eq!(t.as_f64(), Some((10 * k) as f64 * 0.001), "t_s[{k}]");
+    // Every 10 ms from t = 0 (the clock is step * dt), two samples at the impact (just before
+    // the impulse, phase 0, and just after, phase 1) and the run's last state.
+    let t_s: Vec<f64> = t["t_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(t_s[0], 0.0);
+    let at_impact: Vec<usize> = (0..t_s.len())
+        .filter(|&k| t_s[k] == contact.time_s)
+        .collect();
+    assert_eq!(at_impact.len(), 2);
+    assert_eq!(
+        (samples[at_impact[0]].phase, samples[at_impact[1]].phase),
+        (0, 1)
+    );
+    assert_eq!(*t_s.last().unwrap(), result.end_time_s);
+    let mut grid = 0usize;
+    for (k, &t) in t_s[..t_s.len() - 1].iter().enumerate() {
+        if t == contact.time_s {
+            continue;
+        }
+        while (10 * grid) as f64 * 0.001 < t - 1e-12 {
+            grid += 1;
+        }
+        assert_eq!(t, (10 * grid) as f64 * 0.001, "t_s[{k}] on the 10 ms grid");
     }
 
     let sc = &json["scenario"];
@@ -448,7 +502,7 @@ fn a_run_that_misses_the_barrier_writes_a_null_contact() {
         Some(0.2)
     );
     // 0, 0.01, ..., 0.5: the end falls on the sample grid, so no extra sample.
-    for (name, _) in TRAJECTORY_COLUMNS {
+    for name in run::Sample::FIELDS {
         assert_eq!(
             json["trajectory"][name].as_array().unwrap().len(),
             51,

@@ -25,7 +25,7 @@ fn the_run_starts_at_the_edge_at_speed_and_heading() {
     let rf = model.wheel_centre_m(&st, FR);
     let expected_y = terrain.entry_edge_y_m() + 0.5 * terrain.rounding_m();
     assert!((rf.y - expected_y).abs() < 1e-12);
-    let sample = Sample::of(&st, 0.0);
+    let sample = Sample::of(&st, 0.0, 0);
     assert!((sample.heading_deg + 10.0).abs() < 1e-12);
     assert!((sample.speed_mps - 60.0 / 3.6).abs() < 1e-12);
     assert!(sample.roll_deg.abs() < 1e-12 && sample.pitch_deg.abs() < 1e-12);

@@ -10,6 +10,7 @@
 //!   "controls":     {"steering": "free" | "held"},
 //!   "impact":       {"impulse_ratio": 0.3, "restitution": <absent: Eq. 19>,
 //!                    "barrier_mass_kg": 1e7, "barrier_yaw_inertia_kgm2": 1e7},
+//!   "post":         {"contact_points": "wheels" | "body", "solve_recontacts": false},
 //!   "solver":       {"dt_s": 0.001, "max_time_s": 20, "sample_interval_s": 0.01}
 //! }
 //! ```
@@ -23,7 +24,7 @@
 //! [`parse`](super::parse) reads the text into a [`RawScenario`], naming the field of any JSON
 //! error ("invalid JSON at solver.dt_s: ...") and the section and name of an unknown key
 //! ("unknown field \`x\` in median"); [`RawScenario::to_scenario`] fills in the defaults and checks the whole through
-//! [`Scenario::new`], whose errors name the field as written here (`median.slope`,
+//! [`Scenario::validate`], whose errors name the field as written here (`median.slope`,
 //! `encroachment.speed_kmh`) with its accepted range ([`crate::scenario`]'s `*_RANGE*`
 //! constants, [`crate::terrain`]'s for the median, [`VehicleParams::FIELDS`] for the vehicle).
 //!
@@ -34,7 +35,9 @@ use serde::de::MapAccess;
 use super::read::{object, value, JsonObject, ReadContext};
 use super::RawVehicle;
 use crate::error::Error;
-use crate::scenario::{Controls, Encroachment, ImpactOptions, Scenario, Solver, Steering};
+use crate::scenario::{
+    ContactPoints, Controls, Encroachment, ImpactOptions, PostOptions, Scenario, Solver, Steering,
+};
 use crate::terrain::MedianParams;
 
 /// `{"width_m"?, "depth_m"?, "slope"?, "far_slope"?, "barrier"?, "barrier_offset_m"?}`.
@@ -278,8 +281,55 @@ pub struct RawScenario<'a> {
     pub controls: Option<RawControls<'a>>,
     /// The collision stage's options.
     pub impact: Option<RawImpactOptions>,
+    /// The post-collision stage's options.
+    pub post: Option<RawPost<'a>>,
     /// The integrator's settings.
     pub solver: Option<RawSolver>,
+}
+
+/// `{"contact_points"?: "wheels" | "body", "solve_recontacts"?: bool}`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RawPost<'a> {
+    /// Which points touch the barrier; absent: wheels.
+    pub contact_points: Option<&'a str>,
+    /// Whether re-contacts are solved as further impacts; absent: false.
+    pub solve_recontacts: Option<bool>,
+}
+
+impl<'de> JsonObject<'de> for RawPost<'de> {
+    const SCOPE: &'static str = "post";
+
+    fn read_field<A: MapAccess<'de>>(
+        &mut self,
+        key: &str,
+        map: &mut A,
+        ctx: &mut ReadContext,
+    ) -> Result<bool, A::Error> {
+        match key {
+            "contact_points" => self.contact_points = value(map, ctx, "post.contact_points")?,
+            "solve_recontacts" => self.solve_recontacts = value(map, ctx, "post.solve_recontacts")?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+}
+
+impl RawPost<'_> {
+    /// The options with every default filled in; an unknown contact-point name is an error.
+    pub fn to_options(&self) -> Result<PostOptions, Error> {
+        let d = Scenario::DEFAULT_POST;
+        let contact_points = match self.contact_points {
+            None => d.contact_points,
+            Some(name) => ContactPoints::from_name(name).ok_or(Error::UnknownName {
+                field: "post.contact_points",
+                accepted: ContactPoints::ACCEPTED,
+            })?,
+        };
+        Ok(PostOptions {
+            contact_points,
+            solve_recontacts: self.solve_recontacts.unwrap_or(d.solve_recontacts),
+        })
+    }
 }
 
 impl<'de> JsonObject<'de> for RawScenario<'de> {
@@ -297,6 +347,7 @@ impl<'de> JsonObject<'de> for RawScenario<'de> {
             "encroachment" => self.encroachment = object(map, ctx)?,
             "controls" => self.controls = object(map, ctx)?,
             "impact" => self.impact = object(map, ctx)?,
+            "post" => self.post = object(map, ctx)?,
             "solver" => self.solver = object(map, ctx)?,
             _ => return Ok(false),
         }
@@ -305,18 +356,22 @@ impl<'de> JsonObject<'de> for RawScenario<'de> {
 }
 
 impl RawScenario<'_> {
-    /// Fills in every default and checks the whole ([`Scenario::new`]); errors name the field.
+    /// Fills in every default and checks the whole ([`Scenario::validate`]); errors name the
+    /// field.
     pub fn to_scenario(&self) -> Result<Scenario, Error> {
         let (preset, vehicle) = self.vehicle.unwrap_or_default().to_params()?;
-        Scenario::new(
+        let s = Scenario {
             preset,
             vehicle,
-            self.median.unwrap_or_default().to_params(),
-            self.encroachment.unwrap_or_default().to_encroachment(),
-            self.controls.unwrap_or_default().to_controls()?,
-            self.impact.unwrap_or_default().to_options(),
-            self.solver.unwrap_or_default().to_solver(),
-        )
+            median: self.median.unwrap_or_default().to_params(),
+            encroachment: self.encroachment.unwrap_or_default().to_encroachment(),
+            controls: self.controls.unwrap_or_default().to_controls()?,
+            impact: self.impact.unwrap_or_default().to_options(),
+            post: self.post.unwrap_or_default().to_options()?,
+            solver: self.solver.unwrap_or_default().to_solver(),
+        };
+        s.validate()?;
+        Ok(s)
     }
 }
 

@@ -12,8 +12,8 @@ use serde::Serialize;
 
 use super::impact::ImpactCase;
 use crate::error::Error;
-use crate::impact::ImpactReport;
-use crate::run::{Contact, PreCollision, Sample};
+use crate::impact::{BarrierCase, ImpactReport};
+use crate::run::{Contact, Metrics, RunResult, Sample, Verdict};
 use crate::scenario::Scenario;
 use crate::vehicle::{presets::Preset, SourceKind, VehicleParams, PRESETS};
 use crate::VERSION;
@@ -67,6 +67,23 @@ pub struct ImpactJson<'a> {
 impl<'a> ImpactJson<'a> {
     /// The JSON view of an impact report (and of the vehicle it used).
     pub fn new(report: &ImpactReport, case: &'a ImpactCase) -> ImpactJson<'a> {
+        ImpactJson::of(
+            report,
+            &case.case,
+            case.preset.name,
+            case.params.front_track_m,
+        )
+    }
+
+    /// The JSON view of an impact report of `case`, the vehicle being preset `preset` with
+    /// front track `front_track_m`. `vehicle.cg_to_front_axle_m` is the contact point's X
+    /// offset from the whole vehicle's CG (for the paper's contact point, a).
+    pub fn of(
+        report: &ImpactReport,
+        case: &BarrierCase,
+        preset: &'a str,
+        front_track_m: f64,
+    ) -> ImpactJson<'a> {
         let s = &report.solution;
         ImpactJson {
             version: VERSION,
@@ -91,11 +108,11 @@ impl<'a> ImpactJson<'a> {
             contact_velocity_mps: s.contact_velocity_mps.to_array(),
             system_energy_change_j: s.system_energy_change_j,
             vehicle: ImpactVehicleJson {
-                preset: case.preset.name,
-                mass_kg: case.case.vehicle.mass_kg,
-                yaw_inertia_kgm2: case.case.vehicle.yaw_inertia_kgm2,
-                cg_to_front_axle_m: case.case.vehicle.contact_point_body_m.x,
-                front_track_m: case.params.front_track_m,
+                preset,
+                mass_kg: case.vehicle.mass_kg,
+                yaw_inertia_kgm2: case.vehicle.yaw_inertia_kgm2,
+                cg_to_front_axle_m: case.vehicle.contact_point_body_m.x,
+                front_track_m,
             },
         }
     }
@@ -236,12 +253,22 @@ impl Serialize for Column<'_> {
     }
 }
 
-/// `{"t_s": [...], "x_m": [...], ...}`: every column of [`TRAJECTORY_COLUMNS`], one length.
+/// The phase column: 0 before the first impact, 1 after (integers).
+struct PhaseColumn<'a>(&'a [Sample]);
+
+impl Serialize for PhaseColumn<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.iter().map(|s| s.phase))
+    }
+}
+
+/// `{"t_s": [...], "x_m": [...], ..., "phase": [...]}`: every column of
+/// [`TRAJECTORY_COLUMNS`] and the phase, one length.
 struct TrajectoryJson<'a>(&'a [Sample]);
 
 impl Serialize for TrajectoryJson<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(TRAJECTORY_COLUMNS.len()))?;
+        let mut map = serializer.serialize_map(Some(TRAJECTORY_COLUMNS.len() + 1))?;
         for (name, field) in TRAJECTORY_COLUMNS {
             map.serialize_entry(
                 name,
@@ -251,6 +278,7 @@ impl Serialize for TrajectoryJson<'_> {
                 },
             )?;
         }
+        map.serialize_entry("phase", &PhaseColumn(self.0))?;
         map.end()
     }
 }
@@ -300,6 +328,12 @@ struct ImpactOptionsJson {
 }
 
 #[derive(Serialize)]
+struct PostJson {
+    contact_points: &'static str,
+    solve_recontacts: bool,
+}
+
+#[derive(Serialize)]
 struct SolverJson {
     dt_s: f64,
     max_time_s: f64,
@@ -308,7 +342,7 @@ struct SolverJson {
 
 /// A scenario as understood, every default filled in, in the shape of the input
 /// ([`crate::config::scenario`]): `vehicle` (`preset` and every parameter), `median`,
-/// `encroachment`, `controls`, `impact` (`restitution` `null` for Eq. 19) and `solver`. Read
+/// `encroachment`, `controls`, `impact` (`restitution` `null` for Eq. 19), `post` and `solver`. Read
 /// back, it gives the same scenario.
 pub struct ScenarioJson<'a>(pub &'a Scenario);
 
@@ -316,7 +350,7 @@ impl Serialize for ScenarioJson<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let s = self.0;
         let (m, e, i, v) = (&s.median, &s.encroachment, &s.impact, &s.solver);
-        let mut map = serializer.serialize_map(Some(6))?;
+        let mut map = serializer.serialize_map(Some(7))?;
         map.serialize_entry("vehicle", &ScenarioVehicleJson(s))?;
         map.serialize_entry(
             "median",
@@ -352,6 +386,13 @@ impl Serialize for ScenarioJson<'_> {
             },
         )?;
         map.serialize_entry(
+            "post",
+            &PostJson {
+                contact_points: s.post.contact_points.name(),
+                solve_recontacts: s.post.solve_recontacts,
+            },
+        )?;
+        map.serialize_entry(
             "solver",
             &SolverJson {
                 dt_s: v.dt_s,
@@ -377,7 +418,12 @@ struct ContactJson {
     roll_deg: f64,
     pitch_deg: f64,
     steer_deg: f64,
+    point: &'static str,
+    point_m: [f64; 2],
 }
+
+/// The names of the contact points, in the order of [`Contact::point`].
+pub const CONTACT_POINT_NAMES: [&str; 4] = ["front_left", "front_right", "rear_left", "rear_right"];
 
 impl ContactJson {
     fn new(c: &Contact) -> ContactJson {
@@ -393,39 +439,124 @@ impl ContactJson {
             roll_deg: c.roll_deg,
             pitch_deg: c.pitch_deg,
             steer_deg: c.steer_deg,
+            point: CONTACT_POINT_NAMES[(c.point & 3) as usize],
+            point_m: c.point_m,
         }
     }
 }
 
-/// The output object of one run (`errant run`):
-/// `{"version", "scenario", "end", "contact", "steps", "end_time_s", "trajectory"}`.
+/// The figures of a run ([`Metrics`]); absent ones are `null`.
+#[derive(Serialize)]
+struct MetricsJson {
+    max_lateral_displacement_m: Option<f64>,
+    max_distance_from_barrier_m: Option<f64>,
+    yaw_increase_rate: Option<f64>,
+    longitudinal_speed_change_rate: Option<f64>,
+    roll_change_deg: Option<f64>,
+    energy_loss_ratio: Option<f64>,
+    mu_over_mu0: Option<f64>,
+}
+
+impl MetricsJson {
+    fn new(m: &Metrics) -> MetricsJson {
+        MetricsJson {
+            max_lateral_displacement_m: m.max_lateral_displacement_m,
+            max_distance_from_barrier_m: m.max_distance_from_barrier_m,
+            yaw_increase_rate: m.yaw_increase_rate,
+            longitudinal_speed_change_rate: m.longitudinal_speed_change_rate,
+            roll_change_deg: m.roll_change_deg,
+            energy_loss_ratio: m.energy_loss_ratio,
+            mu_over_mu0: m.mu_over_mu0,
+        }
+    }
+}
+
+/// The verdict ([`Verdict`]).
+#[derive(Serialize)]
+struct VerdictJson {
+    verdict: &'static str,
+    edge: Option<&'static str>,
+    exit_x_m: Option<f64>,
+    exit_speed_mps: Option<f64>,
+    exit_heading_deg: Option<f64>,
+    min_margin_to_entry_edge_m: Option<f64>,
+    max_roll_deg: f64,
+}
+
+impl VerdictJson {
+    fn new(v: &Verdict) -> VerdictJson {
+        VerdictJson {
+            verdict: v.name(),
+            edge: v.edge.map(|e| e.name()),
+            exit_x_m: v.exit_x_m,
+            exit_speed_mps: v.exit_speed_mps,
+            exit_heading_deg: v.exit_heading_deg,
+            min_margin_to_entry_edge_m: v.min_margin_to_entry_edge_m,
+            max_roll_deg: v.max_roll_deg,
+        }
+    }
+}
+
+/// A digest as its 16 hex digits.
+struct DigestJson(u64);
+
+impl Serialize for DigestJson {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let hex = crate::digest::hex16(self.0);
+        serializer.serialize_str(core::str::from_utf8(&hex).unwrap_or(""))
+    }
+}
+
+/// The output object of one run (`errant run`): `{"version", "scenario", "end", "contact",
+/// "impact", "impacts", "metrics", "verdict", "steps", "end_time_s", "digest", "trajectory"}`.
 ///
 /// `scenario` is [`ScenarioJson`]; `end` is [`End::name`](crate::run::End::name); `contact` is
-/// `null` unless the run ended at the barrier, else `{"time_s", "x_m", "y_m", "heading_deg",
-/// "speed_mps", "velocity_mps": [vx, vy], "forward_speed_mps", "yaw_rate_radps", "roll_deg",
-/// "pitch_deg", "steer_deg"}`; `trajectory` holds the columns of [`TRAJECTORY_COLUMNS`], arrays
-/// of one length, from the samples given.
+/// `null` if the vehicle never reached the barrier, else `{"time_s", "x_m", "y_m",
+/// "heading_deg", "speed_mps", "velocity_mps": [vx, vy], "forward_speed_mps", "yaw_rate_radps",
+/// "roll_deg", "pitch_deg", "steer_deg", "point", "point_m": [x, y]}` (the state just before
+/// the impulse); `impact` is the object of `errant impact` for the first impact, or `null`;
+/// `impacts` counts the impacts solved; `metrics` and `verdict` are [`Metrics`] and
+/// [`Verdict`]; `digest` is the run's digest ([`crate::digest`]) as 16 hex digits;
+/// `trajectory` holds the columns of [`TRAJECTORY_COLUMNS`] and `phase`, arrays of one length,
+/// from the samples given.
 #[derive(Serialize)]
 pub struct RunJson<'a> {
     version: &'a str,
     scenario: ScenarioJson<'a>,
     end: &'a str,
     contact: Option<ContactJson>,
+    impact: Option<ImpactJson<'a>>,
+    impacts: u32,
+    metrics: MetricsJson,
+    verdict: VerdictJson,
     steps: u32,
     end_time_s: f64,
+    digest: DigestJson,
     trajectory: TrajectoryJson<'a>,
 }
 
 impl<'a> RunJson<'a> {
     /// The JSON view of a run of `scenario` that ended as `run` and recorded `samples`.
-    pub fn new(scenario: &'a Scenario, run: &PreCollision, samples: &'a [Sample]) -> RunJson<'a> {
+    pub fn new(scenario: &'a Scenario, run: &RunResult, samples: &'a [Sample]) -> RunJson<'a> {
         RunJson {
             version: VERSION,
             scenario: ScenarioJson(scenario),
             end: run.end.name(),
             contact: run.contact.as_ref().map(ContactJson::new),
+            impact: run.impact.as_ref().map(|i| {
+                ImpactJson::of(
+                    &i.report,
+                    &i.case,
+                    scenario.preset.name,
+                    scenario.vehicle.front_track_m,
+                )
+            }),
+            impacts: run.impacts,
+            metrics: MetricsJson::new(&run.metrics),
+            verdict: VerdictJson::new(&run.verdict),
             steps: run.steps,
             end_time_s: run.end_time_s,
+            digest: DigestJson(run.digest),
             trajectory: TrajectoryJson(samples),
         }
     }
@@ -435,9 +566,90 @@ impl<'a> RunJson<'a> {
 /// (field `"run"`) when it does not fit.
 pub fn write_run(
     scenario: &Scenario,
-    run: &PreCollision,
+    run: &RunResult,
     samples: &[Sample],
     buf: &mut [u8],
 ) -> Result<usize, Error> {
     to_slice(&RunJson::new(scenario, run, samples), buf, "run")
+}
+
+/// One run of the study (`errant study --json`): `{"vehicle", "slope", "angle_deg", "end",
+/// "verdict", "impacts", "metrics", "impact", "digest"}`; `verdict` as in [`RunJson`], `impact`
+/// the first impact's object or `null`.
+#[derive(Serialize)]
+pub struct StudyRunJson<'a> {
+    vehicle: &'a str,
+    slope: f64,
+    angle_deg: f64,
+    end: &'a str,
+    verdict: VerdictJson,
+    impacts: u32,
+    metrics: MetricsJson,
+    impact: Option<ImpactJson<'a>>,
+    digest: DigestJson,
+}
+
+impl<'a> StudyRunJson<'a> {
+    /// The JSON view of one study run.
+    pub fn new(case: &'a crate::study::StudyCase, run: &RunResult) -> StudyRunJson<'a> {
+        StudyRunJson {
+            vehicle: case.preset.name,
+            slope: case.slope,
+            angle_deg: case.angle_deg,
+            end: run.end.name(),
+            verdict: VerdictJson::new(&run.verdict),
+            impacts: run.impacts,
+            metrics: MetricsJson::new(&run.metrics),
+            impact: run.impact.as_ref().map(|i| {
+                ImpactJson::of(
+                    &i.report,
+                    &i.case,
+                    case.preset.name,
+                    case.preset.params.front_track_m,
+                )
+            }),
+            digest: DigestJson(run.digest),
+        }
+    }
+}
+
+/// Table 2 for one slope (`errant study --json`, `by_slope`): `{"slope", "n", "redirected",
+/// "mean_max_lateral_displacement_m", "std_max_lateral_displacement_m",
+/// "min_max_lateral_displacement_m", "max_max_lateral_displacement_m", and the same four for
+/// `max_distance_from_barrier_m`}`; standard deviations are sample ones (n - 1); `n` counts the
+/// runs of the slope that had an impact.
+#[derive(Serialize)]
+pub struct SlopeStatsJson {
+    slope: f64,
+    n: u32,
+    redirected: u32,
+    mean_max_lateral_displacement_m: Option<f64>,
+    std_max_lateral_displacement_m: Option<f64>,
+    min_max_lateral_displacement_m: Option<f64>,
+    max_max_lateral_displacement_m: Option<f64>,
+    mean_max_distance_from_barrier_m: Option<f64>,
+    std_max_distance_from_barrier_m: Option<f64>,
+    min_max_distance_from_barrier_m: Option<f64>,
+    max_max_distance_from_barrier_m: Option<f64>,
+}
+
+impl SlopeStatsJson {
+    /// The JSON view of one slope's statistics.
+    pub fn new(s: &crate::study::SlopeStats) -> SlopeStatsJson {
+        let some = |st: &crate::study::Stats, v: f64| if st.n > 0 { Some(v) } else { None };
+        let (l, d) = (&s.lateral_displacement_m, &s.distance_from_barrier_m);
+        SlopeStatsJson {
+            slope: s.slope,
+            n: l.n,
+            redirected: s.redirected,
+            mean_max_lateral_displacement_m: some(l, l.mean),
+            std_max_lateral_displacement_m: l.sample_std(),
+            min_max_lateral_displacement_m: some(l, l.min),
+            max_max_lateral_displacement_m: some(l, l.max),
+            mean_max_distance_from_barrier_m: some(d, d.mean),
+            std_max_distance_from_barrier_m: d.sample_std(),
+            min_max_distance_from_barrier_m: some(d, d.min),
+            max_max_distance_from_barrier_m: some(d, d.max),
+        }
+    }
 }

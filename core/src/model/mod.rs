@@ -317,6 +317,26 @@ impl Model {
         self.derivative(&state.0, &mut dx)
     }
 
+    /// The whole vehicle's CG (sprung mass and the four unsprung masses) and its velocity,
+    /// earth axes, m and m/s.
+    pub fn whole_cg(&self, state: &State) -> (DVec3, DVec3) {
+        let p_s = state.position_m();
+        let v_s = state.velocity_mps();
+        let q = state.orientation();
+        let omega = state.angular_velocity_radps();
+        let mut m = self.sprung_mass_kg;
+        let mut mp = p_s * m;
+        let mut mv = v_s * m;
+        for (i, c) in self.suspension.corners.iter().enumerate() {
+            let r = c.hardpoint_m + DVec3::Z * state.suspension_m(i);
+            let rate = state.0[SUSP_RATE + i];
+            mp += (p_s + q * r) * c.unsprung_mass_kg;
+            mv += (v_s + q * (omega.cross(r) + DVec3::Z * rate)) * c.unsprung_mass_kg;
+            m += c.unsprung_mass_kg;
+        }
+        (mp / m, mv / m)
+    }
+
     /// Wheel centre `i` (earth), m.
     pub fn wheel_centre_m(&self, state: &State, i: usize) -> DVec3 {
         let c = &self.suspension.corners[i & 3];

@@ -3,6 +3,8 @@
 //! All JSON is read and written by the core's own serde-json-core layer (`errant_core::config`),
 //! the same format the browser and the firmware use.
 
+mod study;
+
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
 
@@ -18,9 +20,12 @@ USAGE:
     cargo errant <COMMAND>
 
 COMMANDS:
-    run         Run one scenario from the median edge to barrier contact (or another end):
-                reads a scenario JSON object from FILE or stdin, writes the result as one JSON
-                object. `cargo errant run --help` for the scenario and the result.
+    run         Run one scenario: the median edge, the barrier impact and what follows.
+                Reads a scenario JSON object from FILE or stdin, writes the result as one JSON
+                object (or --csv, --digest). `cargo errant run --help` for the scenario and
+                the result.
+    study       The paper's 36 runs: Table 1 per vehicle and Table 2, ours beside the paper's;
+                --json gives {runs, by_slope}, --csv one row per run.
     vehicles    Print the vehicle presets as a JSON array: every parameter under its
                 unit-suffixed name, the whole-vehicle figures (mass_kg, yaw_inertia_kgm2,
                 cg_to_front_axle_m, cg_height_m) and the source of every number.
@@ -78,11 +83,17 @@ EXAMPLES:
 
 const RUN_HELP: &str = "\
 USAGE:
-    cargo errant run [FILE]     (FILE `-` or absent: stdin)
+    cargo errant run [--csv | --digest] [FILE]     (FILE `-` or absent: stdin)
 
-Runs the pre-collision stage of one scenario: the vehicle crosses the median edge with the
-controls released and is stepped until its right-front wheel centre reaches the barrier face
-(or it leaves the median, stops, rolls over, or the time bound passes).
+Runs one scenario through the paper's three stages: the vehicle crosses the median edge with
+the controls released and runs down the median until a contact point reaches the barrier face;
+the impact is solved (Brach, closed form); the vehicle runs on until it leaves the median
+(exited_median), touches the barrier again (barrier_recontact), stops, rolls over, or the time
+bound passes. Without a barrier (or if it never reaches it) the first stage runs to an end.
+    --csv      the trajectory as CSV with a header (t_s,x_m,y_m,z_m,roll_deg,pitch_deg,
+               heading_deg,speed_mps,phase) instead of the JSON
+    --digest   one line `digest <16 hex digits>`: FNV-1a 64 of every sample and figure
+               (see the crate docs, module digest): equal on every target
 
 SCENARIO (one JSON object; every field optional, a null reads as absent; units in the names):
     vehicle        {\"preset\"?, <any parameter of `errant vehicles`>?, \"mass_kg\"?,
@@ -96,6 +107,9 @@ SCENARIO (one JSON object; every field optional, a null reads as absent; units i
     controls       {\"steering\": \"free\" (let go, default) | \"held\" (straight ahead)}
     impact         {\"impulse_ratio\": 0.3 [0, 10], \"restitution\": absent = Eq. 19 [0, 1],
                     \"barrier_mass_kg\": 1e7, \"barrier_yaw_inertia_kgm2\": 1e7 [1, 1e15]}
+    post           {\"contact_points\": \"wheels\" (the wheel centres, default) | \"body\" (the
+                    outline's corners), \"solve_recontacts\": false (true: each re-contact is a
+                    further impact and the run goes on)}
     solver         {\"dt_s\": 0.001 [1e-4, 0.005], \"max_time_s\": 20 [0.01, 120],
                     \"sample_interval_s\": 0.01 [dt_s, 10], a whole number of steps}
                    dt_s must also resolve the vehicle's fastest mode (the run names
@@ -105,13 +119,21 @@ SCENARIO (one JSON object; every field optional, a null reads as absent; units i
 
 RESULT (one JSON object on stdout):
     version, scenario (as understood, every default filled in, same shape as the input;
-    vehicle: preset and every parameter), end (barrier_contact | exited_median | stopped |
-    rollover | time_limit), contact (null, or at barrier contact: time_s, x_m, y_m,
-    heading_deg, speed_mps, velocity_mps [vx, vy], forward_speed_mps, yaw_rate_radps,
-    roll_deg, pitch_deg, steer_deg), steps, end_time_s, trajectory {t_s, x_m, y_m, z_m,
-    roll_deg, pitch_deg, heading_deg, speed_mps}: columns of one length, a sample every
-    sample_interval_s from t = 0 and the last state (at most 2048 samples; a longer run is
-    thinned to every 2nd, 4th, ... sample, the last kept).
+    vehicle: preset and every parameter), end (exited_median | barrier_recontact | stopped |
+    rollover | time_limit), contact (null, or at the first barrier contact, just before the
+    impulse: time_s, x_m, y_m, heading_deg, speed_mps, velocity_mps [vx, vy],
+    forward_speed_mps, yaw_rate_radps, roll_deg, pitch_deg, steer_deg, point (front_left |
+    front_right | rear_left | rear_right), point_m [x, y]), impact (the object of
+    `errant impact` for the first impact, or null), impacts (how many were solved), metrics
+    {max_lateral_displacement_m (max of y_CG - y_CG at impact after it),
+    max_distance_from_barrier_m, yaw_increase_rate, longitudinal_speed_change_rate,
+    roll_change_deg, energy_loss_ratio, mu_over_mu0} (null where the run has none), verdict
+    {verdict (contained | redirected), edge (entry | far | null), exit_x_m, exit_speed_mps,
+    exit_heading_deg, min_margin_to_entry_edge_m, max_roll_deg}, steps, end_time_s, digest,
+    trajectory {t_s, x_m, y_m, z_m, roll_deg, pitch_deg, heading_deg, speed_mps, phase (0
+    before the impact, 1 after)}: columns of one length, a sample every sample_interval_s
+    from t = 0, two at each impact (before and after the impulse) and the last state (at most
+    2048 samples; a longer run is thinned to every 2nd, 4th, ... sample, the last kept).
     A bad scenario or a failed run writes {\"version\", \"error\": <message>, \"field\": <path>}
     on stdout and the message on stderr, exit status 2.
 
@@ -155,6 +177,7 @@ fn main() -> ExitCode {
         "vehicles" => vehicles(),
         "impact" => impact_lines(),
         "paper" => paper_collisions(),
+        "study" => study::study(&args[1..]),
         other => {
             eprintln!("errant: unknown command `{other}`; try `cargo errant help`");
             ExitCode::from(2)
@@ -225,6 +248,31 @@ fn impact_lines() -> ExitCode {
     }
 }
 
+/// What `run` prints.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum RunOutput {
+    Json,
+    Csv,
+    Digest,
+}
+
+/// Splits `run`'s options (`--csv`, `--digest`) from its file argument.
+fn run_options(args: &[String]) -> Result<(RunOutput, Vec<String>), String> {
+    let mut output = RunOutput::Json;
+    let mut rest = Vec::new();
+    for a in args {
+        match a.as_str() {
+            "--csv" | "--digest" if output != RunOutput::Json => {
+                return Err("`--csv` and `--digest` exclude each other".to_string())
+            }
+            "--csv" => output = RunOutput::Csv,
+            "--digest" => output = RunOutput::Digest,
+            _ => rest.push(a.clone()),
+        }
+    }
+    Ok((output, rest))
+}
+
 /// Reads the scenario text of `errant run [FILE]` (`-` or no argument: stdin).
 fn read_scenario(args: &[String]) -> Result<Vec<u8>, String> {
     match args {
@@ -249,11 +297,29 @@ fn read_stdin() -> Result<Vec<u8>, String> {
     Ok(text)
 }
 
-/// Parses, runs and writes one scenario into a buffer grown until the result fits.
-fn run_one(text: &[u8]) -> Result<Vec<u8>, Error> {
+/// Parses, runs and writes one scenario (JSON, CSV or its digest) into a buffer grown until
+/// the result fits.
+fn run_one(text: &[u8], output: RunOutput) -> Result<Vec<u8>, Error> {
     let scenario = config::scenario::parse_scenario(text)?;
     let mut trajectory: Box<Trajectory<{ write::TRAJECTORY_CAPACITY }>> = Box::default();
     let result = run::record(&scenario, &mut *trajectory)?;
+    match output {
+        RunOutput::Digest => {
+            return Ok(format!("digest {:016x}", result.digest).into_bytes());
+        }
+        RunOutput::Csv => {
+            let mut csv = run::Sample::FIELDS.join(",");
+            for s in trajectory.samples() {
+                let v = s.values();
+                csv += &format!(
+                    "\n{},{},{},{},{},{},{},{},{}",
+                    v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], s.phase
+                );
+            }
+            return Ok(csv.into_bytes());
+        }
+        RunOutput::Json => {}
+    }
     let mut buf = vec![0u8; OUTPUT_CAPACITY];
     loop {
         match write::write_run(&scenario, &result, trajectory.samples(), &mut buf) {
@@ -271,7 +337,8 @@ fn run_one(text: &[u8]) -> Result<Vec<u8>, Error> {
 }
 
 fn run_scenario(args: &[String]) -> ExitCode {
-    let text = match read_scenario(args) {
+    let read = run_options(args).and_then(|(output, rest)| Ok((output, read_scenario(&rest)?)));
+    let (output, text) = match read {
         Ok(t) => t,
         Err(message) => {
             eprintln!("errant: {message}");
@@ -279,7 +346,7 @@ fn run_scenario(args: &[String]) -> ExitCode {
         }
     };
     let mut out = io::stdout().lock();
-    match run_one(&text) {
+    match run_one(&text, output) {
         Ok(json) => match emit(&mut out, &json) {
             Ok(()) => ExitCode::SUCCESS,
             Err(_) => ExitCode::FAILURE,

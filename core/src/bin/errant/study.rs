@@ -1,0 +1,227 @@
+//! `errant study`: the paper's 36 runs, Table 1 per vehicle and Table 2, ours beside the paper's.
+
+use std::process::ExitCode;
+
+use errant_core::config::write::{self, SlopeStatsJson, StudyRunJson};
+use errant_core::paper;
+use errant_core::run::RunResult;
+use errant_core::study::{self, StudyCase, StudySummary};
+use errant_core::VERSION;
+
+/// How `study` prints.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Tables,
+    Json,
+    Csv,
+}
+
+pub fn study(args: &[String]) -> ExitCode {
+    let format = match args {
+        [] => Format::Tables,
+        [a] if a == "--json" => Format::Json,
+        [a] if a == "--csv" => Format::Csv,
+        [other, ..] => {
+            eprintln!("errant: unknown option `{other}` for `study`; try `cargo errant help`");
+            return ExitCode::from(2);
+        }
+    };
+    let mut runs: Vec<(StudyCase, RunResult)> = Vec::with_capacity(study::STUDY_RUNS);
+    let summary = match study::run_study(|c, r| runs.push((*c, *r))) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("errant: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let printed = match format {
+        Format::Tables => {
+            print_tables(&runs, &summary);
+            Ok(())
+        }
+        Format::Json => print_json(&runs, &summary),
+        Format::Csv => {
+            print_csv(&runs);
+            Ok(())
+        }
+    };
+    match printed {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("errant: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn json_of<T: serde::Serialize>(
+    value: &T,
+    what: &'static str,
+) -> Result<String, errant_core::Error> {
+    let mut buf = vec![0u8; 1 << 14];
+    let n = write::to_slice(value, &mut buf, what)?;
+    Ok(String::from_utf8_lossy(&buf[..n]).into_owned())
+}
+
+fn print_json(
+    runs: &[(StudyCase, RunResult)],
+    summary: &StudySummary,
+) -> Result<(), errant_core::Error> {
+    let mut out = format!("{{\"version\":\"{VERSION}\",\"runs\":[");
+    for (k, (case, result)) in runs.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        out += &json_of(&StudyRunJson::new(case, result), "study run")?;
+    }
+    out += "],\"by_slope\":[";
+    for (k, s) in summary.by_slope.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        out += &json_of(&SlopeStatsJson::new(s), "study slope")?;
+    }
+    out += "]}";
+    println!("{out}");
+    Ok(())
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| format!("{v}"))
+}
+
+fn print_csv(runs: &[(StudyCase, RunResult)]) {
+    println!(
+        "vehicle,slope,angle_deg,end,verdict,impacts,max_lateral_displacement_m,\
+         max_distance_from_barrier_m,yaw_increase_rate,longitudinal_speed_change_rate,\
+         roll_change_deg,energy_loss_ratio,mu_over_mu0,collision_angle_deg,valid,digest"
+    );
+    for (c, r) in runs {
+        let m = &r.metrics;
+        println!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:016x}",
+            c.preset.name,
+            c.slope,
+            c.angle_deg,
+            r.end.name(),
+            r.verdict.name(),
+            r.impacts,
+            opt(m.max_lateral_displacement_m),
+            opt(m.max_distance_from_barrier_m),
+            opt(m.yaw_increase_rate),
+            opt(m.longitudinal_speed_change_rate),
+            opt(m.roll_change_deg),
+            opt(m.energy_loss_ratio),
+            opt(m.mu_over_mu0),
+            opt(r.impact.map(|i| i.report.collision_angle_deg)),
+            r.impact
+                .map_or(String::new(), |i| i.report.valid.to_string()),
+            r.digest,
+        );
+    }
+}
+
+/// A Table 1 row: its name, our value of a run, the paper's value of a column, and digits.
+type Row = (
+    &'static str,
+    fn(&RunResult) -> Option<f64>,
+    fn(&paper::Table1, usize) -> f64,
+    usize,
+);
+
+fn cell(ours: Option<f64>, paper: Option<f64>, digits: usize) -> String {
+    let o = ours.map_or("-".to_string(), |v| format!("{v:.digits$}"));
+    match paper {
+        Some(p) => format!("{o} / {p:.digits$}"),
+        None => o,
+    }
+}
+
+fn print_tables(runs: &[(StudyCase, RunResult)], summary: &StudySummary) {
+    println!("errant {VERSION}: the paper's study, 36 runs (60 km/h, W 22.86 m, D 1.905 m, mu 0.3, e by Eq. 19, steering free, wheel-centre contacts)");
+    println!("Table 1, ours / paper (the paper has the C-class and the pickup only)");
+    let rows: [Row; 5] = [
+        (
+            "energy loss",
+            |r| r.metrics.energy_loss_ratio,
+            |t, i| t.energy_loss_ratio[i],
+            4,
+        ),
+        (
+            "mu/mu0",
+            |r| r.metrics.mu_over_mu0,
+            |t, i| t.mu_over_mu0[i],
+            4,
+        ),
+        (
+            "yaw increase",
+            |r| r.metrics.yaw_increase_rate,
+            |t, i| t.yaw_increase_rate[i],
+            4,
+        ),
+        (
+            "speed change",
+            |r| r.metrics.longitudinal_speed_change_rate,
+            |t, i| t.longitudinal_speed_change_rate[i],
+            4,
+        ),
+        (
+            "roll change deg",
+            |r| r.metrics.roll_change_deg,
+            |t, i| t.roll_change_deg[i],
+            2,
+        ),
+    ];
+    for preset in errant_core::vehicle::PRESETS.iter() {
+        let table = paper::TABLE1.iter().find(|t| t.preset == preset.name);
+        println!();
+        println!("{}", preset.label);
+        let mut header = format!("{:<16}", "");
+        for &slope in &paper::SLOPES {
+            for &angle in &paper::ANGLES_DEG {
+                header += &format!("| 1:{slope:.0} {angle:>2.0} deg       ");
+            }
+        }
+        println!("{header}");
+        for (name, ours, theirs, digits) in rows {
+            let mut line = format!("{name:<16}");
+            for (si, &slope) in paper::SLOPES.iter().enumerate() {
+                for (ai, &angle) in paper::ANGLES_DEG.iter().enumerate() {
+                    let i = paper::Table1::index(si, ai);
+                    let r = runs
+                        .iter()
+                        .find(|(c, _)| {
+                            c.preset.name == preset.name && c.slope == slope && c.angle_deg == angle
+                        })
+                        .map(|(_, r)| r);
+                    let v = r.and_then(ours);
+                    line += &format!("| {:<17}", cell(v, table.map(|t| theirs(t, i)), digits));
+                }
+            }
+            println!("{line}");
+        }
+    }
+    println!();
+    println!("Table 2: maximum lateral displacement after the collision, m, 12 runs per slope (sample std, n - 1)");
+    println!("slope  paper mean / std    ours: from y_CG at impact: mean / std [min, max]    ours: CG's largest distance from the barrier: mean / std [min, max]   redirected");
+    for (k, s) in summary.by_slope.iter().enumerate() {
+        let l = &s.lateral_displacement_m;
+        let d = &s.distance_from_barrier_m;
+        println!(
+            "1:{:.0}    {:.4} / {:.4}       {:.3} / {:.3} [{:.3}, {:.3}] (n {})              {:.3} / {:.3} [{:.3}, {:.3}]                             {}",
+            s.slope,
+            paper::TABLE2_MEAN_M[k],
+            paper::TABLE2_STD_M[k],
+            l.mean,
+            l.sample_std().unwrap_or(f64::NAN),
+            l.min,
+            l.max,
+            l.n,
+            d.mean,
+            d.sample_std().unwrap_or(f64::NAN),
+            d.min,
+            d.max,
+            s.redirected,
+        );
+    }
+}

@@ -1,0 +1,345 @@
+//! The paper end to end: the impact applied to the vehicle, the post-collision ends, the verdict,
+//! the digest, and the 36-run study against the paper's criteria and Table 2.
+
+use errant_core::digest::Digest;
+use errant_core::model::{Model, FR};
+use errant_core::run::{self, Edge, End, Sample};
+use errant_core::scenario::{ContactPoints, Scenario};
+use errant_core::study;
+use errant_core::terrain::{MedianParams, Terrain};
+use errant_core::vehicle::presets;
+use errant_core::Error;
+
+fn samples_of(s: &Scenario) -> (run::RunResult, Vec<Sample>) {
+    let mut v = Vec::new();
+    let r = run::run(s, |x| v.push(*x)).unwrap();
+    (r, v)
+}
+
+/// The impulse changes only velocities, and changes them to the impact's solution: right after
+/// it the whole vehicle's CG moves with the solution's velocity and the body yaws at its yaw rate
+/// (to 1e-9 relative); the position and attitude are those at contact.
+#[test]
+fn the_impact_sets_the_whole_vehicles_planar_velocity_and_yaw_rate() {
+    let s = Scenario::paper_default();
+    let (r, samples) = samples_of(&s);
+    let imp = r.impact.unwrap();
+    let c = r.contact.unwrap();
+    let k = samples.iter().position(|x| x.phase == 1).unwrap();
+    let (before, after) = (samples[k - 1], samples[k]);
+    assert_eq!(before.t_s, after.t_s);
+    for (a, b) in [
+        (before.x_m, after.x_m),
+        (before.y_m, after.y_m),
+        (before.z_m, after.z_m),
+        (before.roll_deg, after.roll_deg),
+        (before.heading_deg, after.heading_deg),
+    ] {
+        assert_eq!(a, b, "positions and attitude carry over");
+    }
+    assert!(after.speed_mps < before.speed_mps);
+
+    let terrain = Terrain::new(&s.median).unwrap();
+    let model = Model::new(&s.vehicle, &terrain, s.controls.steering);
+    let whole = s.vehicle.whole_vehicle();
+    let state = c.state;
+    let q = state.orientation();
+    let v_before = glam::DVec2::new(c.velocity_mps[0], c.velocity_mps[1]);
+    // The whole CG velocity before (sprung plus wheels) is what the impact was given.
+    let rel = (imp.case.velocity_mps - v_before).length() / v_before.length();
+    assert!(
+        rel < 0.01,
+        "whole-vehicle and sprung CG velocities differ by {rel}"
+    );
+    let rf = model.wheel_centre_m(&state, FR);
+    assert!(
+        rf.y.abs() < 1e-5,
+        "the right-front wheel centre is on the face"
+    );
+    assert_eq!(imp.case.vehicle.mass_kg, whole.mass_kg);
+    assert_eq!(imp.case.vehicle.yaw_inertia_kgm2, whole.yaw_inertia_kgm2);
+    let yaw_rate_before = (q * state.angular_velocity_radps()).z;
+    assert!((imp.case.yaw_rate_radps - yaw_rate_before).abs() < 1e-12);
+    // The contact point's offset in vehicle axes is close to the paper's (a, -t_f/2): the body's
+    // roll and the suspension's travel move it by centimetres.
+    let paper = glam::DVec2::new(whole.cg_to_front_axle_m, -0.5 * s.vehicle.front_track_m);
+    assert!((imp.case.vehicle.contact_point_body_m - paper).length() < 0.1);
+    // After the impulse: the whole vehicle's CG velocity and the yaw rate are the solution's.
+    let (_, v_after) = model.whole_cg(&imp.after);
+    let want = imp.report.solution.vehicle_velocity_mps;
+    assert!((glam::DVec2::new(v_after.x, v_after.y) - want).length() < 1e-9 * want.length());
+    assert!(
+        (v_after.z - model.whole_cg(&state).1.z).abs() < 1e-12,
+        "vertical velocity carries over"
+    );
+    let yaw_after = (imp.after.orientation() * imp.after.angular_velocity_radps()).z;
+    assert!((yaw_after - imp.report.solution.vehicle_yaw_rate_radps).abs() < 1e-9);
+    // Roll and pitch rates about earth x and y carry over.
+    let w0 = q * state.angular_velocity_radps();
+    let w1 = imp.after.orientation() * imp.after.angular_velocity_radps();
+    assert!((w0.x - w1.x).abs() < 1e-12 && (w0.y - w1.y).abs() < 1e-12);
+    assert_eq!(imp.after.position_m(), state.position_m());
+    // The solution is valid by the paper's criteria.
+    assert!(imp.report.valid);
+}
+
+/// The wheel-centre re-contact counts only after the point has moved 5 cm from the face: a
+/// run ending in `barrier_recontact` has its touching point on the face and its impact point
+/// first cleared.
+#[test]
+fn a_recontact_is_a_point_back_on_the_face() {
+    let s = Scenario::paper_case(presets::by_name("c_class_hatchback").unwrap(), 4.0, 10.0);
+    let (r, samples) = samples_of(&s);
+    assert_eq!(r.end, End::BarrierRecontact);
+    let terrain = Terrain::new(&s.median).unwrap();
+    let model = Model::new(&s.vehicle, &terrain, s.controls.steering);
+    let ys: Vec<f64> = (0..4).map(|i| model.wheel_centre_m(&r.last, i).y).collect();
+    let min = ys.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(min.abs() < 1e-4, "a wheel centre on the face: {ys:?}");
+    // The vehicle moved away in between: the CG's largest distance exceeds its distance at impact.
+    let c = r.contact.unwrap();
+    assert!(r.metrics.max_distance_from_barrier_m.unwrap() > c.y_m + 0.05);
+    assert!(samples.last().unwrap().phase == 1);
+}
+
+/// With `solve_recontacts` each re-contact is a further impact and the run goes on.
+#[test]
+fn solving_recontacts_goes_on_after_them() {
+    let mut s = Scenario::paper_case(presets::by_name("c_class_hatchback").unwrap(), 4.0, 10.0);
+    s.post.solve_recontacts = true;
+    let r = run::run(&s, |_| {}).unwrap();
+    assert!(r.impacts >= 2, "impacts {}", r.impacts);
+    assert_ne!(r.end, End::BarrierContact);
+}
+
+/// The body outline touches first with its right-front corner, earlier than the wheel centre,
+/// and its rear corner swings into the barrier soon after the impact (model.md section 7).
+#[test]
+fn the_body_outline_touches_first_and_tail_slaps() {
+    let mut s = Scenario::paper_default();
+    let wheels = run::run(&s, |_| {}).unwrap();
+    s.post.contact_points = ContactPoints::Body;
+    let body = run::run(&s, |_| {}).unwrap();
+    let (cw, cb) = (wheels.contact.unwrap(), body.contact.unwrap());
+    assert_eq!(cb.point, 1, "front right corner");
+    assert!(cb.time_s < cw.time_s);
+    assert_eq!(body.end, End::BarrierRecontact);
+    assert!(
+        body.end_time_s - cb.time_s < 0.5,
+        "tail slap after {}",
+        body.end_time_s - cb.time_s
+    );
+}
+
+/// Without a barrier the vehicle crosses the median: redirected, over the far edge.
+#[test]
+fn without_a_barrier_it_is_redirected_over_the_far_edge() {
+    let mut s = Scenario::paper_default();
+    s.median.barrier = false;
+    let r = run::run(&s, |_| {}).unwrap();
+    assert_eq!(r.end, End::ExitedMedian);
+    assert!(!r.verdict.contained);
+    assert_eq!(r.verdict.edge, Some(Edge::Far));
+    assert!(r.verdict.exit_speed_mps.unwrap() > 10.0);
+    assert!(r.impact.is_none() && r.metrics.max_lateral_displacement_m.is_none());
+}
+
+/// A narrow, shallow median hit hard with a lively restitution: the vehicle bounces back over
+/// the entry edge into its own carriageway.
+#[test]
+fn a_hard_bounce_in_a_narrow_median_is_redirected_over_the_entry_edge() {
+    let mut s = Scenario::paper_case(presets::by_name("c_class_hatchback").unwrap(), 4.0, 20.0);
+    s.median = MedianParams {
+        width_m: 12.0,
+        depth_m: 0.5,
+        slope: 4.0,
+        far_slope: 4.0,
+        barrier: true,
+        barrier_offset_m: 0.0,
+    };
+    s.encroachment.speed_kmh = 80.0;
+    s.impact.restitution = Some(0.6);
+    let r = run::run(&s, |_| {}).unwrap();
+    assert_eq!(r.end, End::ExitedMedian);
+    assert_eq!(r.verdict.edge, Some(Edge::Entry));
+    assert!(r.verdict.min_margin_to_entry_edge_m.unwrap() < 0.0);
+    assert!(r.metrics.max_distance_from_barrier_m.unwrap() >= 6.0);
+}
+
+/// The digest computed while the run goes equals one recomputed from the samples it produced
+/// and its figures (the documented order), and it changes with the input.
+#[test]
+fn the_digest_covers_every_sample_and_figure() {
+    let s = Scenario::paper_default();
+    let (r, samples) = samples_of(&s);
+    let mut d = Digest::new();
+    for x in &samples {
+        for v in x.values() {
+            d.write_f64(v);
+        }
+    }
+    for v in r.digest_figures() {
+        d.write_option(v);
+    }
+    assert_eq!(d.value(), r.digest);
+    let mut other = s;
+    other.encroachment.angle_deg = 10.000001;
+    assert_ne!(run::run(&other, |_| {}).unwrap().digest, r.digest);
+}
+
+/// Bad post-collision options are refused with the field named.
+#[test]
+fn bad_post_options_name_their_field() {
+    let e =
+        errant_core::config::scenario::parse_scenario(br#"{"post": {"contact_points": "bumper"}}"#)
+            .unwrap_err();
+    assert_eq!(
+        e,
+        Error::UnknownName {
+            field: "post.contact_points",
+            accepted: "wheels, body"
+        }
+    );
+    let e = errant_core::config::scenario::parse_scenario(br#"{"post": {"solve_recontacts": 1}}"#)
+        .unwrap_err();
+    assert_eq!(e.field(), "post.solve_recontacts");
+    let e = errant_core::config::scenario::parse_scenario(br#"{"post": {"points": "wheels"}}"#)
+        .unwrap_err();
+    assert!(
+        matches!(e, Error::UnknownField { scope: "post", .. }),
+        "{e:?}"
+    );
+}
+
+/// Table 2 readings per slope, ours, computed once for the study tests below.
+fn study() -> (Vec<(study::StudyCase, run::RunResult)>, study::StudySummary) {
+    let mut runs = Vec::new();
+    let summary = study::run_study(|c, r| runs.push((*c, *r))).unwrap();
+    (runs, summary)
+}
+
+/// Every collision of the study slides and passes the paper's two validity criteria, as the
+/// paper's did. The collision angles: the paper's were 15-25 deg; ours lie in 18.5-27 deg, the
+/// four 1:4, 15 deg runs above 25 (25.4-26.7 deg: Eq. 19 is then clamped and flagged), the gap
+/// of the 1:4 yaw increase that Table 1's test states.
+#[test]
+fn the_study_collisions_pass_the_papers_criteria() {
+    let (runs, _) = study();
+    assert_eq!(runs.len(), 36);
+    for (c, r) in &runs {
+        let imp = r.impact.unwrap_or_else(|| {
+            panic!("{} 1:{} {}: no impact", c.preset.name, c.slope, c.angle_deg)
+        });
+        assert!(
+            imp.report.valid,
+            "{} 1:{} {}",
+            c.preset.name, c.slope, c.angle_deg
+        );
+        assert_eq!(imp.report.solution.regime.name(), "sliding");
+        let theta = imp.report.collision_angle_deg;
+        assert!(
+            (18.5..27.0).contains(&theta),
+            "{} 1:{} {}: {theta}",
+            c.preset.name,
+            c.slope,
+            c.angle_deg
+        );
+        if theta > 25.0 {
+            assert!(
+                c.slope == 4.0 && c.angle_deg == 15.0,
+                "{} 1:{} {}: {theta}",
+                c.preset.name,
+                c.slope,
+                c.angle_deg
+            );
+        }
+    }
+}
+
+/// Table 2. The paper: 4.12 / 2.85 / 1.71 m (1:4 / 1:5 / 1:6). Ours, with the wheel-centre
+/// criterion, read as the CG's largest distance from the barrier: 4.04 / 1.20 / 1.18 m, in the
+/// paper's order (1:4 > 1:5 > 1:6) and within 2 % of the paper's at 1:4; read from the CG's y at
+/// impact: 2.81 / 0.02 / 0.05 m. On 1:5 and 1:6 ours ends within 0.4-1.7 s of the impact,
+/// when a rear wheel centre swings into the barrier (1:5) or the slope brings the right-front
+/// back (1:6), where the paper's vehicles went on for metres: the gap, its likely causes and
+/// what we would change are in the issue note. The test pins what the model gives so that a
+/// change shows: the order of the distance reading, 1:4 well above the others, and both sloped
+/// medians' lateral displacements under 0.3 m.
+#[test]
+fn table_2_order_and_the_known_gap() {
+    let (_, summary) = study();
+    let [s4, s5, s6] = summary.by_slope;
+    for s in &summary.by_slope {
+        assert_eq!(s.runs, 12);
+        assert_eq!(s.lateral_displacement_m.n, 12);
+        assert_eq!(s.redirected, 0, "the paper's medians contain every run");
+    }
+    let d = |s: &study::SlopeStats| s.distance_from_barrier_m.mean;
+    assert!(
+        d(&s4) > d(&s5) && d(&s5) > d(&s6),
+        "{} {} {}",
+        d(&s4),
+        d(&s5),
+        d(&s6)
+    );
+    assert!((d(&s4) - 4.1222).abs() / 4.1222 < 0.05);
+    let l = |s: &study::SlopeStats| s.lateral_displacement_m.mean;
+    assert!(l(&s4) > 2.0);
+    assert!(l(&s5) < 0.3 && l(&s6) < 0.3, "{} {}", l(&s5), l(&s6));
+}
+
+/// Golden runs: three scenarios' trajectories as a readable table (every 0.25 s and the
+/// impact) and their digests, kept in tests/golden/. Any change to the numbers shows here
+/// first; the physics of the runs is checked by the other tests. `ERRANT_BLESS=1` rewrites the
+/// files (to be committed with the reason).
+#[test]
+fn golden_runs_are_unchanged() {
+    let cases: [(&str, Scenario); 3] = [
+        ("c_class_1_6_10deg", Scenario::paper_default()),
+        (
+            "pickup_1_4_5deg",
+            Scenario::paper_case(presets::by_name("full_size_pickup").unwrap(), 4.0, 5.0),
+        ),
+        ("e_class_1_5_15deg_body", {
+            let mut s = Scenario::paper_case(presets::by_name("e_class_sedan").unwrap(), 5.0, 15.0);
+            s.post.contact_points = ContactPoints::Body;
+            s
+        }),
+    ];
+    let bless = std::env::var("ERRANT_BLESS").is_ok_and(|v| v == "1");
+    for (name, s) in cases {
+        let (r, samples) = samples_of(&s);
+        let mut text = format!(
+            "# errant golden run {name}: end {}, {} impact(s), digest {:016x}\n",
+            r.end.name(),
+            r.impacts,
+            r.digest
+        );
+        text += "#   t_s       x_m       y_m      z_m  roll_deg pitch_deg heading_deg speed_mps phase\n";
+        for x in samples.iter().filter(|x| {
+            (x.t_s * 4.0 - (x.t_s * 4.0).round()).abs() < 1e-9
+                || x.t_s == r.contact.map_or(-1.0, |c| c.time_s)
+        }) {
+            text += &format!(
+                "{:7.3} {:9.4} {:9.4} {:8.4} {:9.4} {:9.4} {:11.4} {:9.4} {:5}\n",
+                x.t_s,
+                x.x_m,
+                x.y_m,
+                x.z_m,
+                x.roll_deg,
+                x.pitch_deg,
+                x.heading_deg,
+                x.speed_mps,
+                x.phase
+            );
+        }
+        let path = format!("{}/golden/{name}.txt", env!("CARGO_MANIFEST_DIR"));
+        if bless {
+            std::fs::write(&path, &text).unwrap();
+        } else {
+            let want = std::fs::read_to_string(&path)
+                .unwrap_or_else(|e| panic!("{path}: {e} (run with ERRANT_BLESS=1 to create it)"));
+            assert_eq!(text, want, "{name} changed: compare with {path}");
+        }
+    }
+}
