@@ -4,7 +4,8 @@
 //!
 //! 1. **Pre-collision**, from the median edge ([`crate::model::Model::start_state`]) until a
 //!    contact point (the scenario's `post.contact_points`: the wheel centres, or the body's
-//!    outline corners) reaches the barrier face y = barrier offset. The step that crosses the
+//!    outline corners) reaches the barrier face y = barrier offset (`first_wheel` watches the
+//!    wheel centres too, and after the impact only the one that touched). The step that crosses the
 //!    face is redone with the fraction of its length that ends on it (the crossing found by
 //!    linear interpolation of the point's y), so the contact state is an integrator state at
 //!    the crossing, to within micrometres. With the wheel centres the first contact is the
@@ -477,7 +478,9 @@ impl<'a> Engine<'a> {
     /// The four contact points (earth) of `state`.
     fn points(&self, state: &State) -> [DVec3; 4] {
         match self.scenario.post.contact_points {
-            ContactPoints::Wheels => core::array::from_fn(|i| self.model.wheel_centre_m(state, i)),
+            ContactPoints::Wheels | ContactPoints::FirstWheel => {
+                core::array::from_fn(|i| self.model.wheel_centre_m(state, i))
+            }
             ContactPoints::Body => {
                 let p = state.position_m();
                 let q = state.orientation();
@@ -548,7 +551,11 @@ impl<'a> Engine<'a> {
                 for i in 0..4 {
                     let y0 = prev[i].y;
                     let y1 = points[i].y;
-                    if (phase == 0 || armed[i]) && y0 > face && y1 <= face {
+                    let watched = phase == 0
+                        || (armed[i]
+                            && (sc.post.contact_points != ContactPoints::FirstWheel
+                                || contact.is_some_and(|c| c.point as usize == i)));
+                    if watched && y0 > face && y1 <= face {
                         let f = ((y0 - face) / (y0 - y1)).clamp(0.0, 1.0);
                         if hit.is_none_or(|(_, g)| f < g) {
                             hit = Some((i, f));

@@ -88,6 +88,11 @@ pub enum ContactPoints {
     /// criterion; the default): the first contact is the right-front wheel centre reaching the
     /// face.
     Wheels,
+    /// The wheel centres for the first contact, and for a re-contact only the wheel that made
+    /// the first one (`model.md` section 7's reading of the paper's runs: "most likely the
+    /// right-front one that made the first contact"); a rear wheel swinging into the barrier
+    /// does not end the run.
+    FirstWheel,
     /// The body's outline, a rectangle of the vehicle's length and width around its axles (the
     /// overhangs from the data), in the body's plane through the sprung CG: the first contact is
     /// the right-front bumper corner, and the rear corner swings in after the impact.
@@ -99,6 +104,7 @@ impl ContactPoints {
     pub fn name(self) -> &'static str {
         match self {
             ContactPoints::Wheels => "wheels",
+            ContactPoints::FirstWheel => "first_wheel",
             ContactPoints::Body => "body",
         }
     }
@@ -107,13 +113,21 @@ impl ContactPoints {
     pub fn from_name(name: &str) -> Option<ContactPoints> {
         match name {
             "wheels" => Some(ContactPoints::Wheels),
+            "first_wheel" => Some(ContactPoints::FirstWheel),
             "body" => Some(ContactPoints::Body),
             _ => None,
         }
     }
 
     /// The accepted names, for errors.
-    pub const ACCEPTED: &'static str = "wheels, body";
+    pub const ACCEPTED: &'static str = "wheels, first_wheel, body";
+
+    /// Every option, the default first.
+    pub const ALL: [ContactPoints; 3] = [
+        ContactPoints::Wheels,
+        ContactPoints::FirstWheel,
+        ContactPoints::Body,
+    ];
 }
 
 /// The post-collision stage's options.

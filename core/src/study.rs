@@ -13,7 +13,7 @@
 use crate::error::Error;
 use crate::paper;
 use crate::run::{self, RunResult};
-use crate::scenario::Scenario;
+use crate::scenario::{PostOptions, Scenario};
 use crate::vehicle::presets::{Preset, PRESETS};
 
 /// Number of runs in the study.
@@ -115,8 +115,18 @@ pub struct StudySummary {
     pub by_slope: [SlopeStats; 3],
 }
 
-/// Runs the 36 cases in order, handing each case and its result to `on_run`.
-pub fn run_study<F: FnMut(&StudyCase, &RunResult)>(mut on_run: F) -> Result<StudySummary, Error> {
+/// Runs the 36 cases in order with the default post-collision options, handing each case and
+/// its result to `on_run`.
+pub fn run_study<F: FnMut(&StudyCase, &RunResult)>(on_run: F) -> Result<StudySummary, Error> {
+    run_study_with(Scenario::DEFAULT_POST, on_run)
+}
+
+/// Runs the 36 cases in order with the post-collision options `post` (which points touch the
+/// barrier, whether re-contacts are solved).
+pub fn run_study_with<F: FnMut(&StudyCase, &RunResult)>(
+    post: PostOptions,
+    mut on_run: F,
+) -> Result<StudySummary, Error> {
     let mut by_slope: [SlopeStats; 3] = core::array::from_fn(|s| SlopeStats {
         slope: paper::SLOPES[s],
         runs: 0,
@@ -125,7 +135,9 @@ pub fn run_study<F: FnMut(&StudyCase, &RunResult)>(mut on_run: F) -> Result<Stud
         redirected: 0,
     });
     for case in cases() {
-        let result = run::run(&case.scenario(), |_| {})?;
+        let mut scenario = case.scenario();
+        scenario.post = post;
+        let result = run::run(&scenario, |_| {})?;
         if let Some(slot) = by_slope.iter_mut().find(|s| s.slope == case.slope) {
             slot.runs += 1;
             if let Some(d) = result.metrics.max_lateral_displacement_m {

@@ -197,7 +197,7 @@ fn bad_post_options_name_their_field() {
         e,
         Error::UnknownName {
             field: "post.contact_points",
-            accepted: "wheels, body"
+            accepted: "wheels, first_wheel, body"
         }
     );
     let e = errant_core::config::scenario::parse_scenario(br#"{"post": {"solve_recontacts": 1}}"#)
@@ -261,8 +261,8 @@ fn the_study_collisions_pass_the_papers_criteria() {
 /// paper's order (1:4 > 1:5 > 1:6) and within 2 % of the paper's at 1:4; read from the CG's y at
 /// impact: 2.81 / 0.02 / 0.05 m. On 1:5 and 1:6 ours ends within 0.4-1.7 s of the impact,
 /// when a rear wheel centre swings into the barrier (1:5) or the slope brings the right-front
-/// back (1:6), where the paper's vehicles went on for metres: the gap, its likely causes and
-/// what we would change are in the issue note. The test pins what the model gives so that a
+/// back (1:6), where the paper's vehicles went on for metres. With `first_wheel` (the next
+/// test) the gap closes: the rear wheel's tail slap is what ends these runs. The test pins what the model gives so that a
 /// change shows: the order of the distance reading, 1:4 well above the others, and both sloped
 /// medians' lateral displacements under 0.3 m.
 #[test]
@@ -286,6 +286,49 @@ fn table_2_order_and_the_known_gap() {
     let l = |s: &study::SlopeStats| s.lateral_displacement_m.mean;
     assert!(l(&s4) > 2.0);
     assert!(l(&s5) < 0.3 && l(&s6) < 0.3, "{} {}", l(&s5), l(&s6));
+}
+
+/// Table 2 with `first_wheel` (the wheel centres for the first contact, and for a re-contact
+/// only the right-front wheel that made it: model.md section 7's reading of the paper's runs).
+/// Both readings fall in the paper's order, 1:4 > 1:5 > 1:6, and the CG's largest distance from
+/// the barrier lies within 10 % of the paper's mean at every slope (measured: +2.9 %, -1.5 %,
+/// +8.7 %); the reading from the CG's y at impact is 0.43-0.73 of the paper's. That the paper's
+/// numbers match one reading of one criterion this closely is the evidence for how its CarSim
+/// runs were read; it is not a fit (no parameter was changed for it).
+#[test]
+fn table_2_with_the_first_wheel_criterion_matches_the_paper() {
+    let post = errant_core::scenario::PostOptions {
+        contact_points: ContactPoints::FirstWheel,
+        solve_recontacts: false,
+    };
+    let summary = study::run_study_with(post, |_, _| {}).unwrap();
+    let d: Vec<f64> = summary
+        .by_slope
+        .iter()
+        .map(|s| s.distance_from_barrier_m.mean)
+        .collect();
+    let l: Vec<f64> = summary
+        .by_slope
+        .iter()
+        .map(|s| s.lateral_displacement_m.mean)
+        .collect();
+    assert!(d[0] > d[1] && d[1] > d[2], "{d:?}");
+    assert!(l[0] > l[1] && l[1] > l[2], "{l:?}");
+    for k in 0..3 {
+        let paper = errant_core::paper::TABLE2_MEAN_M[k];
+        assert!(
+            ((d[k] - paper) / paper).abs() < 0.10,
+            "1:{}: {} vs {paper}",
+            k + 4,
+            d[k]
+        );
+        assert!(
+            l[k] / paper > 0.35 && l[k] / paper < 0.8,
+            "1:{}: {} vs {paper}",
+            k + 4,
+            l[k]
+        );
+    }
 }
 
 /// Golden runs: three scenarios' trajectories as a readable table (every 0.25 s and the

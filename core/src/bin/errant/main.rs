@@ -24,8 +24,10 @@ COMMANDS:
                 Reads a scenario JSON object from FILE or stdin, writes the result as one JSON
                 object (or --csv, --digest). `cargo errant run --help` for the scenario and
                 the result.
-    study       The paper's 36 runs: Table 1 per vehicle and Table 2, ours beside the paper's;
-                --json gives {runs, by_slope}, --csv one row per run.
+    study       The paper's 36 runs: Table 1 per vehicle and Table 2 (for each choice of
+                contact points), ours beside the paper's; --json gives {version, runs,
+                by_slope}, --csv one row per run; --contact-points wheels | first_wheel | body
+                (default wheels) picks the runs' criterion.
     vehicles    Print the vehicle presets as a JSON array: every parameter under its
                 unit-suffixed name, the whole-vehicle figures (mass_kg, yaw_inertia_kgm2,
                 cg_to_front_axle_m, cg_height_m) and the source of every number.
@@ -107,9 +109,10 @@ SCENARIO (one JSON object; every field optional, a null reads as absent; units i
     controls       {\"steering\": \"free\" (let go, default) | \"held\" (straight ahead)}
     impact         {\"impulse_ratio\": 0.3 [0, 10], \"restitution\": absent = Eq. 19 [0, 1],
                     \"barrier_mass_kg\": 1e7, \"barrier_yaw_inertia_kgm2\": 1e7 [1, 1e15]}
-    post           {\"contact_points\": \"wheels\" (the wheel centres, default) | \"body\" (the
-                    outline's corners), \"solve_recontacts\": false (true: each re-contact is a
-                    further impact and the run goes on)}
+    post           {\"contact_points\": \"wheels\" (the wheel centres, default) |
+                    \"first_wheel\" (the wheel centres, and after the impact only the one that
+                    touched) | \"body\" (the outline's corners), \"solve_recontacts\": false
+                    (true: each re-contact is a further impact and the run goes on)}
     solver         {\"dt_s\": 0.001 [1e-4, 0.005], \"max_time_s\": 20 [0.01, 120],
                     \"sample_interval_s\": 0.01 [dt_s, 10], a whole number of steps}
                    dt_s must also resolve the vehicle's fastest mode (the run names

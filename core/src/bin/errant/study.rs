@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use errant_core::config::write::{self, SlopeStatsJson, StudyRunJson};
 use errant_core::paper;
 use errant_core::run::RunResult;
+use errant_core::scenario::{ContactPoints, PostOptions, Scenario};
 use errant_core::study::{self, StudyCase, StudySummary};
 use errant_core::VERSION;
 
@@ -16,18 +17,44 @@ enum Format {
     Csv,
 }
 
-pub fn study(args: &[String]) -> ExitCode {
-    let format = match args {
-        [] => Format::Tables,
-        [a] if a == "--json" => Format::Json,
-        [a] if a == "--csv" => Format::Csv,
-        [other, ..] => {
-            eprintln!("errant: unknown option `{other}` for `study`; try `cargo errant help`");
-            return ExitCode::from(2);
-        }
-    };
+/// The study's runs and summary with the contact points `points`.
+fn run_with(
+    points: ContactPoints,
+) -> Result<(Vec<(StudyCase, RunResult)>, StudySummary), errant_core::Error> {
     let mut runs: Vec<(StudyCase, RunResult)> = Vec::with_capacity(study::STUDY_RUNS);
-    let summary = match study::run_study(|c, r| runs.push((*c, *r))) {
+    let post = PostOptions {
+        contact_points: points,
+        ..Scenario::DEFAULT_POST
+    };
+    let summary = study::run_study_with(post, |c, r| runs.push((*c, *r)))?;
+    Ok((runs, summary))
+}
+
+pub fn study(args: &[String]) -> ExitCode {
+    let mut format = Format::Tables;
+    let mut points = Scenario::DEFAULT_POST.contact_points;
+    let mut rest = args.iter();
+    while let Some(a) = rest.next() {
+        match a.as_str() {
+            "--json" => format = Format::Json,
+            "--csv" => format = Format::Csv,
+            "--contact-points" => match rest.next().and_then(|n| ContactPoints::from_name(n)) {
+                Some(p) => points = p,
+                None => {
+                    eprintln!(
+                        "errant: --contact-points takes one of: {}",
+                        ContactPoints::ACCEPTED
+                    );
+                    return ExitCode::from(2);
+                }
+            },
+            other => {
+                eprintln!("errant: unknown option `{other}` for `study`; try `cargo errant help`");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    let (runs, summary) = match run_with(points) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("errant: {e}");
@@ -35,10 +62,7 @@ pub fn study(args: &[String]) -> ExitCode {
         }
     };
     let printed = match format {
-        Format::Tables => {
-            print_tables(&runs, &summary);
-            Ok(())
-        }
+        Format::Tables => print_tables(points, &runs, &summary),
         Format::Json => print_json(&runs, &summary),
         Format::Csv => {
             print_csv(&runs);
@@ -137,8 +161,15 @@ fn cell(ours: Option<f64>, paper: Option<f64>, digits: usize) -> String {
     }
 }
 
-fn print_tables(runs: &[(StudyCase, RunResult)], summary: &StudySummary) {
-    println!("errant {VERSION}: the paper's study, 36 runs (60 km/h, W 22.86 m, D 1.905 m, mu 0.3, e by Eq. 19, steering free, wheel-centre contacts)");
+fn print_tables(
+    points: ContactPoints,
+    runs: &[(StudyCase, RunResult)],
+    summary: &StudySummary,
+) -> Result<(), errant_core::Error> {
+    println!(
+        "errant {VERSION}: the paper's study, 36 runs (60 km/h, W 22.86 m, D 1.905 m, mu 0.3, e by Eq. 19, steering free, contact points `{}`)",
+        points.name()
+    );
     println!("Table 1, ours / paper (the paper has the C-class and the pickup only)");
     let rows: [Row; 5] = [
         (
@@ -203,6 +234,20 @@ fn print_tables(runs: &[(StudyCase, RunResult)], summary: &StudySummary) {
     }
     println!();
     println!("Table 2: maximum lateral displacement after the collision, m, 12 runs per slope (sample std, n - 1)");
+    for other in ContactPoints::ALL {
+        let (_, summary) = if other == points {
+            (Vec::new(), *summary)
+        } else {
+            run_with(other)?
+        };
+        print_table2(other, &summary);
+    }
+    Ok(())
+}
+
+fn print_table2(points: ContactPoints, summary: &StudySummary) {
+    println!();
+    println!("contact points `{}`", points.name());
     println!("slope  paper mean / std    ours: from y_CG at impact: mean / std [min, max]    ours: CG's largest distance from the barrier: mean / std [min, max]   redirected");
     for (k, s) in summary.by_slope.iter().enumerate() {
         let l = &s.lateral_displacement_m;
