@@ -12,11 +12,15 @@
 //! **Why RK4 at a fixed step.** A fixed step makes a run a pure, repeatable function of its
 //! inputs (the same operations in the same order on every target, hence the same bits), with a
 //! work per simulated second known in advance (what a controller's real-time budget needs). RK4
-//! is fourth-order accurate and its stability region reaches |lambda dt| of about 2.8 on the
-//! imaginary axis: the vehicle's fastest mode, the wheel hop of an unsprung corner on its tyre
-//! (about 12-15 Hz, lambda of about 100 rad/s), sits at lambda dt = 0.1 with the default
-//! dt = 1 ms, far inside it, so the step is set by accuracy, not stability. An implicit or
-//! adaptive method would buy nothing here and cost determinism of the work per step.
+//! is fourth-order accurate and its stability region reaches |lambda dt| of about 2.8 on both
+//! the real and the imaginary axis. The vehicle's own motion (body modes of 1-2 Hz, the
+//! steering's of about 4 Hz, the wheel hop at 12-15 Hz) sits at |lambda dt| of 0.1 or less at
+//! the default dt = 1 ms; the model's stiffest parts are faster and heavily damped (the wheel's
+//! spin on its tread spring and the rolling resistance's smoothing near rest, about 1000 1/s for
+//! the C-class at three times its static load: |lambda dt| = 1.05), and
+//! [`crate::model::Model::check_step`] refuses a step beyond 1.5 / |lambda| (1.4-1.7 ms for the
+//! presets). An implicit or adaptive method would buy a longer step at the price of the fixed,
+//! repeatable work per step.
 //!
 //! The derivative function receives the time and the state and writes the derivative; it holds
 //! no state of its own between calls (the step is `x -> x'`, nothing hidden). A state that is

@@ -94,11 +94,12 @@ fn it_settles_to_the_static_loads_and_deflections() {
 /// Coasting straight on flat ground at 60 km/h for 10 s, controls released: it stays straight
 /// (lateral drift under 1 cm, heading under 0.01 deg, as the issue asks) and slows as rolling
 /// resistance and drag say. The reference is the one-dimensional balance
-/// m_eff dv/dt = -(f m g R_e / r_l + rho/2 C_d A v^2), m_eff = m + 4 J / (R_e r_l): in steady
-/// free rolling each wheel's spin balances the tyre's force on the loaded radius r_l against
-/// the rolling-resistance moment f Fz R_e, and its spin inertia adds to the mass through
-/// v = Omega R_e. Integrated here with RK4 at 1 ms. Tolerance on the speed lost: 0.5 %
-/// (the tread's small transient, the front/rear load split of R_e / r_l, pitch from drag).
+/// m_eff dv/dt = -(f m g + rho/2 C_d A v^2), m_eff = m + 4 J / (R_e r_l): in steady free rolling
+/// each wheel's spin balances the tyre's force on the loaded radius r_l against the
+/// rolling-resistance moment f Fz r_l, and its spin inertia adds to the mass through
+/// v = Omega R_e. Integrated here with RK4 at 1 ms. Tolerance on the speed lost: 0.1 %
+/// (measured 5e-6: the front/rear split of R_e r_l, the slip curve's curvature, pitch from
+/// drag).
 #[test]
 fn coasting_straight_it_stays_straight_and_slows_as_resistance_says() {
     let p = c_class();
@@ -122,7 +123,7 @@ fn coasting_straight_it_stays_straight_and_slows_as_resistance_says() {
         let r_l = r0 - mean_deflection;
         let m_eff = m + 4.0 * p.wheel_spin_inertia_kgm2 / (r_e * r_l);
         let drag = 0.5 * 1.225 * p.drag_coefficient * p.frontal_area_m2;
-        let rolling = p.rolling_resistance_coefficient * m * GRAVITY_MPS2 * r_e / r_l;
+        let rolling = p.rolling_resistance_coefficient * m * GRAVITY_MPS2;
         let accel = |v: f64| -(rolling + drag * v * v) / m_eff;
         let mut v = v0;
         for _ in 0..10_000 {
@@ -303,4 +304,104 @@ fn at_rest_across_a_1_in_6_slope_free_steering_turns_downhill() {
     );
     assert!(steer_1s < -1.0, "steer after 1 s: {steer_1s} deg");
     assert!(moved.y < -0.1, "moved {moved:?}");
+}
+
+/// Linear momentum, angular momentum about the origin, and the mass moment sum m p, of the
+/// sprung body, the four unsprung point masses and the four spinning wheels (J_w Omega a).
+fn momenta(model: &Model, s: &State) -> (glam::DVec3, glam::DVec3, glam::DVec3) {
+    use glam::{DMat3, DVec3};
+    let rot = DMat3::from_quat(s.orientation());
+    let v = s.velocity_mps();
+    let p = s.position_m();
+    let w = s.angular_velocity_radps();
+    let ms = model.sprung_mass_kg;
+    let mut linear = v * ms;
+    let mut angular = rot * (model.sprung_inertia_kgm2 * w) + p.cross(v * ms);
+    let mut mp = p * ms;
+    for (k, c) in model.suspension.corners.iter().enumerate() {
+        let r = c.hardpoint_m + DVec3::Z * s.suspension_m(k);
+        let pw = p + rot * r;
+        let vw = v + rot * (w.cross(r) + DVec3::Z * s.0[17 + k]);
+        linear += vw * c.unsprung_mass_kg;
+        angular += pw.cross(vw * c.unsprung_mass_kg);
+        // The wheel's spin about its axle (body Y; the steering is held straight).
+        angular += rot * DVec3::Y * (model.tyres.spin_inertia_kgm2 * s.wheel_spin_radps(k));
+        mp += pw * c.unsprung_mass_kg;
+    }
+    (linear, angular, mp)
+}
+
+/// Thrown tumbling high above the ground (no contact, no damping, no drag, steering held), the
+/// body, its four unsprung masses and four spinning wheels form a free multibody system: its
+/// momentum changes by M g t exactly and its angular momentum about its CG, spins included,
+/// stays constant. This is the oracle of the 6 x 6 Newton-Euler solve with the wheels riding
+/// on the body and of the wheels' gyroscopic moments. Tolerances: 1e-9 of M g t and 1e-6 of
+/// |H| after 2 s at 1 ms (RK4's error; measured 7e-11 and 4e-10).
+#[test]
+fn a_tumbling_vehicle_in_free_flight_conserves_momentum_and_angular_momentum() {
+    let mut p = c_class();
+    p.front_damping_ns_per_m = 0.0;
+    p.rear_damping_ns_per_m = 0.0;
+    p.drag_coefficient = 0.0;
+    let model = Model::new(&p, &flat(), Steering::Held);
+    let mut s = model.static_state(0.0, 0.0, 0.3, 3.0);
+    let mut pos = s.position_m();
+    pos.z += 200.0;
+    s.set_position_m(pos);
+    s.set_angular_velocity_radps(glam::DVec3::new(0.8, -0.5, 1.5));
+    s.0[13] = 0.03;
+    s.0[14] = -0.02;
+    s.0[15] = 0.01;
+    s.0[18] = 0.3;
+    for k in 0..4 {
+        s.0[21 + k] = 40.0 + 5.0 * k as f64;
+    }
+    let mass = p.whole_vehicle().mass_kg;
+    let (l0, h0, mp0) = momenta(&model, &s);
+    let t = 2.0;
+    advance(&model, &mut s, t);
+    let (l1, h1, mp1) = momenta(&model, &s);
+    let dl = l1 - l0 - glam::DVec3::new(0.0, 0.0, -mass * GRAVITY_MPS2 * t);
+    let hc0 = h0 - (mp0 / mass).cross(l0);
+    let hc1 = h1 - (mp1 / mass).cross(l1);
+    let dh = (hc1 - hc0).length() / hc0.length();
+    println!(
+        "momentum error {:.3e} N s, angular momentum error {dh:.3e} relative",
+        dl.length()
+    );
+    assert!(dl.length() < 1e-9 * mass * GRAVITY_MPS2 * t);
+    assert!(dh < 1e-6, "angular momentum drift {dh}");
+}
+
+/// Coasting with the free steering let go at 1 deg and the body yawing at 0.05 rad/s on flat
+/// ground at 60 km/h: the steering comes back to centre and the yaw dies out (directional
+/// stability; after 5 s the yaw rate is under 1e-3 rad/s and the steer under 0.05 deg).
+#[test]
+fn let_go_off_centre_the_steering_returns_and_the_yaw_dies_out() {
+    let model = Model::new(&c_class(), &flat(), Steering::Free);
+    let mut s = model.static_state(0.0, 0.0, 0.0, 60.0 / 3.6);
+    s.0[25] = 1f64.to_radians();
+    s.set_angular_velocity_radps(glam::DVec3::new(0.0, 0.0, 0.05));
+    advance(&model, &mut s, 5.0);
+    let r = (s.orientation() * s.angular_velocity_radps()).z;
+    println!(
+        "after 5 s: yaw rate {r:.2e} rad/s, steer {:.4} deg",
+        s.steer_rad().to_degrees()
+    );
+    assert!(r.abs() < 1e-3, "yaw rate {r}");
+    assert!(s.steer_rad().to_degrees().abs() < 0.05);
+}
+
+/// The start is steady free rolling: at t = 0 the wheels' spins barely change (the tread is
+/// deflected to carry the rolling resistance): under 0.5 rad/s^2, against 22 rad/s^2 with an
+/// undeflected tread.
+#[test]
+fn the_start_is_steady_free_rolling() {
+    let model = Model::new(&c_class(), &flat(), Steering::Free);
+    let s = model.static_state(0.0, 0.0, 0.0, 60.0 / 3.6);
+    let mut dx = [0.0; errant_core::model::STATE_LEN];
+    model.derivative(&s.0, &mut dx);
+    for k in 0..4 {
+        assert!(dx[21 + k].abs() < 0.5, "wheel {k}: {} rad/s^2", dx[21 + k]);
+    }
 }

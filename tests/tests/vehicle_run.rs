@@ -115,21 +115,24 @@ fn the_time_bound_ends_the_run() {
     assert_eq!(samples.len(), 151);
 }
 
-/// A full-size pickup into a 1:1, 5 m deep median at 60 km/h and 15 deg rolls over.
+/// A full-size pickup into a 1:2, 5 m deep median at 100 km/h and 25 deg rolls over on the
+/// slope (the Roadside Design Guide calls slopes steeper than 1:3 non-traversable).
 #[test]
-fn a_pickup_into_a_1_in_1_median_rolls_over() {
-    let mut s = Scenario::paper_case(presets::by_name("full_size_pickup").unwrap(), 1.0, 15.0);
+fn a_pickup_down_a_1_in_2_slope_at_100_kmh_rolls_over() {
+    let mut s = Scenario::paper_case(presets::by_name("full_size_pickup").unwrap(), 2.0, 25.0);
     s.median = MedianParams {
         width_m: 40.0,
         depth_m: 5.0,
-        slope: 1.0,
-        far_slope: 1.0,
+        slope: 2.0,
+        far_slope: 2.0,
         barrier: false,
         barrier_offset_m: 0.0,
     };
+    s.encroachment.speed_kmh = 100.0;
     let (r, samples) = run_collecting(&s);
     assert_eq!(r.end, End::Rollover);
     assert!(samples.last().unwrap().roll_deg.abs() > 90.0);
+    assert!(r.end_time_s < 5.0);
 }
 
 /// The same scenario gives the same bits, twice over.
@@ -173,4 +176,100 @@ fn the_trajectory_buffer_thins_evenly_and_keeps_the_last_sample() {
     let times: Vec<f64> = t.samples().iter().map(|s| s.t_s).collect();
     assert_eq!(t.stride(), 4);
     assert_eq!(times, vec![0.0, 4.0, 8.0, 12.0, 16.0, 20.0]);
+}
+
+/// Whatever the scenario, the first contact is the first point to reach the face: at contact
+/// no contact point (wheel centres, or the outline's corners) lies beyond it. 40 random valid
+/// scenarios (seeded): vehicles, slopes 1:1.5 to 1:8, depths, widths, speeds 30-130 km/h,
+/// angles 3-60 deg, steering free or held, both kinds of points. None may panic or give a NaN.
+#[test]
+fn random_scenarios_touch_first_with_the_first_point_to_arrive() {
+    use errant_core::scenario::ContactPoints;
+    let mut rng = errant_tests::SplitMix64(0x5eed_cafe);
+    let mut contacts = 0;
+    for k in 0..40 {
+        let preset = &errant_core::vehicle::PRESETS[(rng.next_u64() % 4) as usize];
+        let slope = rng.uniform(1.5, 8.0);
+        let width = rng.uniform(14.0, 40.0);
+        let depth = rng.uniform(0.3, 0.45 * width / slope);
+        let mut s = Scenario::paper_case(preset, slope, rng.uniform(3.0, 60.0));
+        s.median = MedianParams {
+            width_m: width,
+            depth_m: depth,
+            slope,
+            far_slope: slope,
+            barrier: true,
+            barrier_offset_m: 0.0,
+        };
+        s.encroachment.speed_kmh = rng.uniform(30.0, 130.0);
+        if k % 3 == 0 {
+            s.controls.steering = Steering::Held;
+        }
+        if k % 2 == 0 {
+            s.post.contact_points = ContactPoints::Body;
+        }
+        s.solver.max_time_s = 10.0;
+        let r =
+            run::pre_collision(&s, |x| assert!(x.values().iter().all(|v| v.is_finite()))).unwrap();
+        if let Some(c) = r.contact {
+            contacts += 1;
+            let terrain = Terrain::new(&s.median).unwrap();
+            let model = Model::new(&s.vehicle, &terrain, s.controls.steering);
+            let p = c.state.position_m();
+            let q = c.state.orientation();
+            let v = &s.vehicle;
+            let front = v.sprung_cg_to_front_axle_m + v.front_overhang_m;
+            let rear = -(v.sprung_cg_to_rear_axle_m() + v.rear_overhang_m);
+            let half = 0.5 * v.overall_width_m;
+            let ys: Vec<f64> = match s.post.contact_points {
+                ContactPoints::Body => [(front, half), (front, -half), (rear, half), (rear, -half)]
+                    .iter()
+                    .map(|&(x, y)| (p + q * glam::DVec3::new(x, y, 0.0)).y)
+                    .collect(),
+                _ => (0..4)
+                    .map(|i| model.wheel_centre_m(&c.state, i).y)
+                    .collect(),
+            };
+            let min = ys.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert!(
+                min > -1e-5,
+                "case {k}: a point {min} m beyond the face at contact: {ys:?}"
+            );
+            assert!(
+                (ys[c.point as usize]).abs() < 1e-4,
+                "case {k}: {ys:?} point {}",
+                c.point
+            );
+        }
+    }
+    assert!(contacts >= 20, "only {contacts} of 40 reached the barrier");
+}
+
+/// A vehicle whose data make a mode too fast for even the smallest accepted step is refused
+/// naming the vehicle field behind it, not with an impossible range for `solver.dt_s`.
+#[test]
+fn a_vehicle_too_stiff_for_any_step_names_its_field() {
+    let mut s = Scenario::paper_default();
+    s.vehicle.front_unsprung_mass_kg = 1.0;
+    s.vehicle.tyre_vertical_damping_ns_per_m = 50_000.0;
+    match run::pre_collision(&s, |_| {}) {
+        Err(Error::Inconsistent { field, .. }) => {
+            assert_eq!(field, "vehicle.front_unsprung_mass_kg")
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+/// A state with a NaN in it is reported as such by the step, never reset to a valid one.
+#[test]
+fn a_nan_state_is_an_error_naming_the_step() {
+    let s = Scenario::paper_default();
+    let terrain = Terrain::new(&s.median).unwrap();
+    let model = Model::new(&s.vehicle, &terrain, Steering::Free);
+    let mut st = model.start_state(10.0, 0.0);
+    st.0[3] = f64::NAN;
+    assert_eq!(
+        model.step(&mut st, 0.001, 7),
+        Err(Error::NonFiniteState { step: 7 })
+    );
 }

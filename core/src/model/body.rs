@@ -28,9 +28,10 @@
 //! ```
 //!
 //! M_i is the couple that each wheel passes on (its tyre's moment about the wheel centre less the
-//! part about the axle, which spins the wheel), less the steering's J delta'' about Z. The system
-//! is the exact equations of motion of this multibody tree (body + four prismatic joints), except
-//! the wheels' gyroscopic moments, which are neglected. It is solved by a Cholesky
+//! part about the axle, which spins the wheel, and the reaction -J_w Omega (w x a) of its
+//! spinning mass being turned), less the steering's J delta'' about the kingpins. The system
+//! is the equations of motion of this multibody tree (body + four prismatic joints + four
+//! spinning wheels), the wheels' spin inertia taken about their axles only. It is solved by a Cholesky
 //! factorisation, no pivoting needed (the matrix is positive definite for positive masses and
 //! inertias).
 //!

@@ -21,8 +21,9 @@
 //! suspension's kinematics (camber, toe and roll-centre changes; each wheel moves straight along
 //! the body's Z and passes its tyre's moment about the wheel centre to the body, so the roll and
 //! pitch centres lie on the ground), camber thrust, the tyre's turn-slip (bore) torque at rest,
-//! the wheels' gyroscopic moments, the steering's Ackermann geometry (both wheels steer by
-//! delta), contact of the body itself with the ground.
+//! the steering's Ackermann geometry (both wheels steer by delta), contact of the body itself
+//! with the ground. The wheels' gyroscopic moments are in: J_w Omega (w x a) for each wheel,
+//! its kingpin component on the steering (HVE's Eq. 37a), the rest on the body.
 //!
 //! **Start and end of the pre-collision stage**: see [`crate::run`] and [`Model::start_state`].
 
@@ -123,9 +124,19 @@ impl Model {
     /// low-speed damping and its rolling resistance near rest), the
     /// tread's relaxation at 60 m/s, and the steering's stop, damping and friction band.
     pub fn fastest_rate_per_s(&self) -> f64 {
+        self.fastest_mode().0
+    }
+
+    /// [`Model::fastest_rate_per_s`] and the vehicle field that sets it (for errors).
+    pub fn fastest_mode(&self) -> (f64, &'static str) {
         let t = &self.tyres;
         let s = &self.suspension;
-        let mut rate: f64 = 0.0;
+        let mut fastest = (0.0f64, "");
+        let mut consider = |rate: f64, field: &'static str| {
+            if rate > fastest.0 || rate.is_nan() {
+                fastest = (rate, field);
+            }
+        };
         // Three times the heaviest static load: a hard landing; RK4's stability limit (2.8)
         // leaves room for brief peaks beyond it.
         let heaviest = s
@@ -137,36 +148,63 @@ impl Model {
             let k = t.vertical_rate_n_per_m + c.spring_rate_n_per_m + s.stop_rate_n_per_m;
             let m = c.unsprung_mass_kg;
             let damping = (t.vertical_damping_ns_per_m + c.damping_ns_per_m) / m;
-            rate = rate.max(math::sqrt(k / m)).max(damping);
+            let field = if c.steered {
+                "vehicle.front_unsprung_mass_kg"
+            } else {
+                "vehicle.rear_unsprung_mass_kg"
+            };
+            consider(math::sqrt(k / m), field);
+            consider(damping, field);
         }
         let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
         // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
         let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
+        consider(2.0 * spin, "vehicle.wheel_spin_inertia_kgm2");
         let rolling = t.rolling_resistance * peak_load * t.radius_m * t.radius_m
             / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * t.spin_inertia_kgm2);
-        rate = rate.max(2.0 * spin).max(rolling);
-        let relax = 60.0 / t.lateral_relaxation_m.min(t.longitudinal_relaxation_m);
-        rate = rate.max(relax);
+        consider(rolling, "vehicle.wheel_spin_inertia_kgm2");
+        consider(
+            60.0 / t.lateral_relaxation_m,
+            "vehicle.tyre_lateral_relaxation_m",
+        );
+        consider(
+            60.0 / t.longitudinal_relaxation_m,
+            "vehicle.tyre_longitudinal_relaxation_m",
+        );
         let st = &self.steering;
         if st.mode == Steering::Free {
             let j = st.inertia_kgm2;
-            rate = rate
-                .max(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j))
-                .max(st.damping_nms_per_rad / j)
-                .max(st.friction_nm / (steering::FRICTION_NULL_BAND_RADPS * j));
+            let field = "vehicle.steering_inertia_kgm2";
+            consider(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j), field);
+            consider(st.damping_nms_per_rad / j, field);
+            consider(
+                st.friction_nm / (steering::FRICTION_NULL_BAND_RADPS * j),
+                field,
+            );
         }
-        rate
+        fastest
     }
 
     /// Checks that the step `dt_s` resolves the model's fastest mode
-    /// ([`MAX_STABLE_RATE_DT`]); the error names `solver.dt_s` and the largest step accepted.
+    /// ([`MAX_STABLE_RATE_DT`]). The error names `solver.dt_s` and the largest step accepted,
+    /// or, when even the smallest accepted step is too coarse, the vehicle field that makes the
+    /// mode that fast.
     pub fn check_step(&self, dt_s: f64) -> Result<(), Error> {
-        let max_dt = MAX_STABLE_RATE_DT / self.fastest_rate_per_s();
-        if dt_s > max_dt {
+        let (rate, field) = self.fastest_mode();
+        let max_dt = MAX_STABLE_RATE_DT / rate;
+        let min_dt = crate::scenario::DT_RANGE_S.0;
+        if !(max_dt >= min_dt) {
+            return Err(Error::Inconsistent {
+                field,
+                reason: "with the rest of the vehicle data it makes a mode of the model too fast \
+                         for the smallest accepted step (1e-4 s); see `errant help`",
+            });
+        }
+        if !(dt_s <= max_dt) {
             return Err(Error::OutOfRange {
                 field: "solver.dt_s",
                 value: dt_s,
-                min: crate::scenario::DT_RANGE_S.0,
+                min: min_dt,
                 max: max_dt,
             });
         }
@@ -184,8 +222,9 @@ impl Model {
             dt_s,
             &mut state.0,
         );
+        integrator::check_finite(&state.0, step)?;
         state.renormalise();
-        integrator::check_finite(&state.0, step)
+        Ok(())
     }
 
     /// The state's time derivative.
@@ -217,7 +256,6 @@ impl Model {
             omega,
         );
         let omega_earth = rot * omega;
-        let body_z = rot * DVec3::Z;
         let mut eval = Evaluation {
             suspension_n: f_susp,
             ..Evaluation::default()
@@ -235,7 +273,6 @@ impl Model {
                 let side = if corner.side > 0.0 { 0 } else { 1 };
                 Some(SteerMotion {
                     kingpin_axis: rot * self.steering.kingpin_axes[side],
-                    body_z,
                     rate_radps: delta_rate,
                     trail_m: self.steering.trail_m,
                     lateral_offset_m: corner.side * self.steering.scrub_m,
@@ -263,6 +300,18 @@ impl Model {
             dx[DEFL_X + i] = out.deflection_rates_mps[1];
             dx[SPIN + i] = out.spin_torque_nm / self.tyres.spin_inertia_kgm2;
             eval.kingpin_moment_nm += out.kingpin_moment_nm;
+            // The spinning wheel's angular momentum J_w Omega a turns with its carrier: the
+            // carrier supplies J_w Omega (w x a), and takes its reaction (HVE's Eq. 37a): about
+            // the kingpin on the steering, the rest on the body.
+            let carrier_rate = match steering {
+                Some(st) => omega_earth + st.kingpin_axis * st.rate_radps,
+                None => omega_earth,
+            };
+            let gyro = carrier_rate.cross(axle) * (-self.tyres.spin_inertia_kgm2 * x[SPIN + i]);
+            if let Some(st) = steering {
+                eval.kingpin_moment_nm += st.kingpin_axis.dot(gyro);
+            }
+            system.add_moment(rot_t * gyro);
 
             let m_u = corner.unsprung_mass_kg;
             let g_wheel = gravity_body * m_u + rot_t * out.force_n;
@@ -279,7 +328,8 @@ impl Model {
             .steering
             .acceleration(delta, delta_rate, eval.kingpin_moment_nm);
         if free {
-            system.add_moment(DVec3::Z * (-self.steering.inertia_kgm2 * steer_accel));
+            let axis = (self.steering.kingpin_axes[0] + self.steering.kingpin_axes[1]).normalize();
+            system.add_moment(axis * (-self.steering.inertia_kgm2 * steer_accel));
         }
         let (a, alpha) = system.solve();
 
@@ -346,7 +396,8 @@ impl Model {
 
     /// The vehicle at rest in static equilibrium on level ground z = 0, suspension settled and
     /// tyres at their static deflections, CG at (x, y), heading `heading_rad`, moving at
-    /// `speed_mps` along its heading with every wheel rolling freely (spin = speed / R_e).
+    /// `speed_mps` along its heading with every wheel in steady free rolling (spin = speed / R_e
+    /// less the slip that the rolling resistance takes, the tread deflected to match).
     pub fn static_state(&self, x_m: f64, y_m: f64, heading_rad: f64, speed_mps: f64) -> State {
         let mut st = State([0.0; STATE_LEN]);
         // Hardpoints put the CG at its static height when each tyre carries its static load.
@@ -360,8 +411,21 @@ impl Model {
             0.0,
         ));
         for (i, c) in self.suspension.corners.iter().enumerate() {
-            let deflection = c.static_tyre_load_n / self.tyres.vertical_rate_n_per_m;
-            st.0[SPIN + i] = speed_mps / self.tyres.rolling_radius_m(deflection);
+            let load = c.static_tyre_load_n;
+            let deflection = load / self.tyres.vertical_rate_n_per_m;
+            let r_e = self.tyres.rolling_radius_m(deflection);
+            // Steady free rolling: the tread pushes back with the rolling resistance f Fz (on
+            // the linear part of the slip curve, kappa = -f Fz / C_x), the wheel turning that
+            // much slower than v / R_e.
+            let kappa = if speed_mps > 0.0 {
+                -self.tyres.rolling_resistance * load
+                    / self.tyres.model.longitudinal_stiffness_n(load)
+            } else {
+                0.0
+            };
+            st.0[SPIN + i] = speed_mps * (1.0 + kappa) / r_e;
+            st.0[DEFL_X + i] =
+                -self.tyres.longitudinal_relaxation_m * kappa / math::sqrt(1.0 + kappa * kappa);
         }
         st
     }

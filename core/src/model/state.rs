@@ -95,7 +95,12 @@ impl State {
 
     /// Sets the orientation (normalised on the way in).
     pub fn set_orientation(&mut self, q: DQuat) {
-        let q = q.normalize();
+        let mut raw = [0.0; STATE_LEN];
+        raw[QUAT] = q.w;
+        raw[QUAT + 1] = q.x;
+        raw[QUAT + 2] = q.y;
+        raw[QUAT + 3] = q.z;
+        let q = quat(&raw);
         self.0[QUAT] = q.w;
         self.0[QUAT + 1] = q.x;
         self.0[QUAT + 2] = q.y;
@@ -112,7 +117,7 @@ impl State {
         set_vec3(&mut self.0, OMEGA, w);
     }
 
-    /// Rescales the quaternion to unit length (after a step; the identity if it is degenerate).
+    /// Rescales the quaternion to unit length (after a step; NaN if it is degenerate).
     pub fn renormalise(&mut self) {
         let q = quat(&self.0);
         self.set_orientation(q);
@@ -129,13 +134,18 @@ pub(crate) fn set_vec3(x: &mut [f64; STATE_LEN], at: usize, v: DVec3) {
     x[at + 2] = v.z;
 }
 
-/// The state's quaternion, normalised; the identity if its length is not a positive finite number.
+/// The state's quaternion, normalised (scaled by its largest component first, so that no
+/// finite quaternion overflows). A NaN stays NaN, for the integrator's check to report; an all-zero
+/// or infinite one gives NaN too.
 pub(crate) fn quat(x: &[f64; STATE_LEN]) -> DQuat {
-    let q = DQuat::from_xyzw(x[QUAT + 1], x[QUAT + 2], x[QUAT + 3], x[QUAT]);
-    let n2 = q.length_squared();
-    if n2 > 0.0 && n2.is_finite() {
-        q * (1.0 / crate::math::sqrt(n2))
-    } else {
-        DQuat::IDENTITY
+    let (w, a, b, c) = (x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]);
+    let m = crate::math::abs(w)
+        .max(crate::math::abs(a))
+        .max(crate::math::abs(b))
+        .max(crate::math::abs(c));
+    if !(m > 0.0 && m.is_finite()) {
+        return DQuat::from_xyzw(f64::NAN, f64::NAN, f64::NAN, f64::NAN);
     }
+    let q = DQuat::from_xyzw(a / m, b / m, c / m, w / m);
+    q * (1.0 / crate::math::sqrt(q.length_squared()))
 }

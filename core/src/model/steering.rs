@@ -8,7 +8,7 @@
 //!
 //! ```text
 //! J delta'' = sum_{FL,FR} M_kp,i  -  c delta'  -  T_f tanh(delta' / eps)  +  M_stop
-//! M_kp,i    = e_kp,i . ((C_i - K_i) x F_i + Mz_i n_i)
+//! M_kp,i    = e_kp,i . ((C_i - K_i) x F_i + Mz_i n_i  -  J_w Omega_i (w_i x a_i))
 //! M_stop    = -k_stop (delta - delta_lock sgn delta)   beyond the lock, else 0
 //! ```
 //!
@@ -26,6 +26,11 @@
 //!   (Fz_R - Fz_L)(r_s sin nu + t_m sin sigma) cos delta; and the lift of both wheels,
 //!   (Fz_L + Fz_R)(t_m sin nu - r_s sin sigma) sin delta (derivable as -dU/d delta from the
 //!   contact's height as it turns about the tilted axis).
+//! - The last term is the spinning wheel's precession (HVE's Eq. 37a): its angular momentum
+//!   J_w Omega a turns with the wheel's carrier (the body's rate w plus the steer rate about the
+//!   kingpin), and the kingpin takes that moment's component. A body rolling to the right at
+//!   p steers the wheels right by about 2 J_w Omega p, 24 N m for the C-class at 60 km/h and
+//!   0.3 rad/s: comparable with the tyre trail's moment on the slope, so it is kept.
 //! - Friction has a null band eps ([`FRICTION_NULL_BAND_RADPS`]) as in HVE's Eq. 36 (viscous
 //!   below it, Coulomb above, so that the steering can come to rest without chattering), in a
 //!   smooth form: HVE's piecewise-linear band has a kink at +-eps, and each time the steer rate
@@ -41,9 +46,13 @@
 //! then part of the body.
 //!
 //! **Reaction on the body.** The tyres' moments reach the body through the wheels; the part that
-//! accelerates the steering, J delta'', is taken off the body's moment about its Z axis, so the
-//! pair conserves angular momentum. The steering's inertia is referred to the road wheels and
-//! mostly the column's (J_sw i_s^2); its gyroscopic coupling with the body's yaw is neglected.
+//! accelerates the steering, J delta'', is taken off the body's moment about the (mean) kingpin
+//! axis, so the pair conserves angular momentum. The steering's inertia is referred to the road
+//! wheels and mostly the column's (J_sw i_s^2); its inertial coupling with the body's yaw
+//! acceleration (the wheels' own 2 kg m^2 or so times r') is neglected.
+//!
+//! **The lift of the wheels** (the load terms above) is a moment only: the wheel centres do not
+//! rise as delta grows, so its potential is not in [`super::Model::energy_j`].
 
 use glam::DVec3;
 

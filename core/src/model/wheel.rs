@@ -20,7 +20,8 @@
 //! e_x is the wheel's heading projected on the ground plane and normalised, e_y = n x e_x. The
 //! velocity of the contact point as a point of the wheel carrier is
 //! v_C = v_W + omega x (C - W) (+ the steer rate's share for a steered wheel, below); with the
-//! effective rolling radius R_e = R0 - delta / 3 and the wheel's spin Omega,
+//! effective rolling radius R_e = R0 - delta / 3 and the wheel's spin Omega (a steered wheel's
+//! carrier also turns about its kingpin axis e_kp at the steer rate: + delta' e_kp x (C - K)),
 //!
 //! ```text
 //! v_x = v_C . e_x,   v_sy = v_C . e_y,   v_sx = v_x - Omega R_e        (slip velocities)
@@ -57,7 +58,7 @@
 //! tread spring carries the wheel's spin inertia, not the car (the wheels roll freely), so the
 //! damping is the critical one of that much lighter mode (C_alpha / V_low there would make it a
 //! thousand times faster than the rest of the model). This is MF-Tyre's "low-speed damping"
-//! idea in its simplest form. The total force is then held within the friction limit.
+//! idea in its simplest form. The total force is then held within the friction ellipse.
 //!
 //! Without contact the deflections relax to zero with the time constant
 //! [`AIRBORNE_RELAXATION_S`].
@@ -69,11 +70,13 @@
 //! spin; the rest is passed to the body as a couple (the wheel is a point mass on its axle):
 //!
 //! ```text
-//! J_w Omega' = M_W . a + M_rr,    M_rr = -f_rr Fz R_e tanh(Omega R_e / V_rr)
+//! J_w Omega' = M_W . a + M_rr,    M_rr = -f_rr Fz d tanh(Omega R_e / V_rr)
 //! ```
 //!
-//! M_rr is the rolling resistance (the normal load's offset ahead of the contact centre),
-//! smoothed through zero speed over [`ROLLING_RESISTANCE_SMOOTHING_MPS`].
+//! M_rr is the rolling resistance (the normal load's offset ahead of the contact centre), on
+//! the loaded radius d so that in steady free rolling the ground pushes back with f_rr Fz, the
+//! coefficient's definition; smoothed through zero speed over
+//! [`ROLLING_RESISTANCE_SMOOTHING_MPS`].
 
 use glam::DVec3;
 
@@ -154,9 +157,8 @@ pub struct WheelMotion {
     pub axle: DVec3,
     /// Spin, rad/s.
     pub spin_radps: f64,
-    /// For a steered wheel: the steer axis (unit, body Z), the steer rate (rad/s) and the
-    /// kingpin's ground offsets (trail ahead of the contact, m; lateral offset to the contact,
-    /// + to the left, m). `None` for a rear wheel.
+    /// For a steered wheel: its kingpin axis, the steer rate and the kingpin's ground offsets
+    /// ([`SteerMotion`]). `None` for a rear wheel.
     pub steering: Option<SteerMotion>,
 }
 
@@ -165,8 +167,6 @@ pub struct WheelMotion {
 pub struct SteerMotion {
     /// The kingpin axis, unit (earth).
     pub kingpin_axis: DVec3,
-    /// The body's Z axis (earth), about which the steer rate turns the wheel.
-    pub body_z: DVec3,
     /// Steer rate, rad/s.
     pub rate_radps: f64,
     /// Mechanical trail: the kingpin meets the ground this far ahead of the contact, m.
@@ -257,7 +257,7 @@ pub fn contact(
     if let Some(s) = wheel.steering {
         // C - K: the contact relative to the kingpin's ground point.
         kingpin_offset = wheel.heading * (-s.trail_m) + wheel.axle * s.lateral_offset_m;
-        v_c += s.body_z.cross(kingpin_offset) * s.rate_radps;
+        v_c += s.kingpin_axis.cross(kingpin_offset) * s.rate_radps;
     }
     let r_e = tyres.rolling_radius_m(deflection);
     let v_x = v_c.dot(ex);
@@ -297,18 +297,23 @@ pub fn contact(
         let tread_rate = tyres.model.longitudinal_stiffness_n(fz) / sigma_x;
         let spin_damping = 2.0 * math::sqrt(tread_rate * tyres.spin_inertia_kgm2) / r_e;
         fx -= spin_damping * v_sx * fade;
+        // Held within the friction ellipse (fx / fx_max)^2 + (fy / fy_max)^2 <= 1.
         let fy_max = tyres.model.lateral_friction_at(fz) * fz;
         let fx_max = tyres.model.longitudinal_friction_at(fz) * fz;
-        fy = fy.clamp(-fy_max, fy_max);
-        fx = fx.clamp(-fx_max, fx_max);
+        let used = math::hypot(fx / fx_max, fy / fy_max);
+        if used > 1.0 {
+            fx /= used;
+            fy /= used;
+        }
     }
 
     let force = ex * fx + ey * fy + n * fz;
     let moment = (c - w).cross(force) + n * f.mz_nm;
     let about_axle = moment.dot(wheel.axle);
+    // On the loaded radius d, so that in steady free rolling the ground's force is f Fz.
     let rolling_resistance = -tyres.rolling_resistance
         * fz
-        * r_e
+        * d
         * math::tanh(wheel.spin_radps * r_e / ROLLING_RESISTANCE_SMOOTHING_MPS);
     out.fz_n = fz;
     out.fx_n = fx;
