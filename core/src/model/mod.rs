@@ -193,14 +193,14 @@ impl Model {
         let (rate, field) = self.fastest_mode();
         let max_dt = MAX_STABLE_RATE_DT / rate;
         let min_dt = crate::scenario::DT_RANGE_S.0;
-        if !(max_dt >= min_dt) {
+        if max_dt.is_nan() || max_dt < min_dt {
             return Err(Error::Inconsistent {
                 field,
                 reason: "with the rest of the vehicle data it makes a mode of the model too fast \
                          for the smallest accepted step (1e-4 s); see `errant help`",
             });
         }
-        if !(dt_s <= max_dt) {
+        if dt_s.is_nan() || dt_s > max_dt {
             return Err(Error::OutOfRange {
                 field: "solver.dt_s",
                 value: dt_s,
