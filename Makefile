@@ -1,13 +1,16 @@
 # The two commands of the README: `make demo` and `make test`. Each sets up what it needs.
 SHELL := /bin/bash
-.PHONY: demo test check fmt clippy doc unit cross bench
+.PHONY: demo test check fmt clippy doc unit cross bench firmware web
 
-## demo: the paper's collision stage, ours beside Table 1 (until the browser page exists)
+## demo: builds the wasm and the page (setting up what they need) and serves them on
+## http://127.0.0.1:8080 (Ctrl-C stops it)
 demo:
-	cargo errant paper
+	.ci/build-web.sh
+	@echo "errant: open http://127.0.0.1:8080/ (Ctrl-C to stop)"
+	python3 -m http.server --bind 127.0.0.1 --directory web 8080
 
 ## test: everything CI runs
-test: fmt clippy doc unit cross
+test: fmt clippy doc unit cross firmware web
 
 fmt:
 	cargo fmt --all -- --check
@@ -23,6 +26,14 @@ unit:
 
 cross:
 	.ci/build-core-cross.sh
+
+## firmware: the core on a Cortex-M4F in QEMU: output diffed with the host's, memory and work
+firmware:
+	.ci/firmware.sh
+
+## web: the wasm package under node against the CLI, and the page in headless Chromium
+web:
+	.ci/web-test.sh
 
 ## bench: criterion benchmarks (not part of test)
 bench:

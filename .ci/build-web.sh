@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Builds the browser page into web/ (served as it is): errant-wasm for wasm32, wasm-bindgen's
+# ES module into web/pkg, its nodejs package into target/web/pkg-node (for the node test), the
+# plotting library into web/vendor. Sets up each tool it needs, once (../shared/docs/toolchain.md):
+#
+#   - the wasm32 target: `rustup target add`, else Debian's rustc-web + build-std (.ci/cross-env.sh);
+#   - wasm-bindgen-cli at the exact version of the wasm-bindgen crate in Cargo.lock, installed
+#     by cargo into target/tools (kept between runs);
+#   - the npm packages of package.json / package-lock.json (`npm ci`, when the lock changed);
+#   - wasm-opt from the npm `binaryen` package (set ERRANT_WASM_OPT=0 to skip it).
+#
+# Usage: .ci/build-web.sh          (then: python3 -m http.server -d web 8080)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+tools=$root/target/tools
+out=$root/target/web
+mkdir -p "$tools" "$out"
+
+# The web profile: release without debug info, one codegen unit and LTO, for size. None of it
+# changes a float result (Rust has no fast-math; wasm f64 arithmetic is IEEE 754).
+profile=(--config 'profile.web.inherits="release"' --config 'profile.web.debug=0'
+         --config 'profile.web.codegen-units=1' --config 'profile.web.lto=true'
+         --config 'profile.web.opt-level=3' --profile web)
+
+echo "== errant-wasm for wasm32-unknown-unknown"
+wasm=$(
+  eval "$(.ci/cross-env.sh wasm32-unknown-unknown)"
+  build_std=()
+  [ "${ERRANT_BUILD_STD:-0}" = 1 ] && build_std=(-Zbuild-std=std,panic_abort)
+  cargo build --quiet --target wasm32-unknown-unknown "${build_std[@]}" "${profile[@]}" \
+    -p errant-wasm >&2
+  echo "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/web/errant_wasm.wasm"
+)
+
+# wasm-bindgen-cli: the crate and the CLI must be one version; Cargo.lock says which.
+version=$(awk '$0 == "name = \"wasm-bindgen\"" { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+[ -n "$version" ] || { echo "build-web: no wasm-bindgen in Cargo.lock" >&2; exit 1; }
+bindgen=$tools/bin/wasm-bindgen
+if [ ! -x "$bindgen" ] || [ "$("$bindgen" --version)" != "wasm-bindgen $version" ]; then
+  if command -v wasm-bindgen >/dev/null && [ "$(wasm-bindgen --version)" = "wasm-bindgen $version" ]; then
+    bindgen=$(command -v wasm-bindgen)
+  else
+    echo "== installing wasm-bindgen-cli $version into target/tools (about 2 minutes, once)"
+    # --locked first (the CLI's own lock file); if a crate that lock names cannot be had from
+    # the registry, resolve afresh within the CLI's declared requirements.
+    cargo install --quiet --locked --root "$tools" wasm-bindgen-cli --version "$version" ||
+      cargo install --quiet --root "$tools" wasm-bindgen-cli --version "$version"
+  fi
+fi
+
+echo "== npm ci (plotting library, binaryen, playwright-core)"
+stamp=node_modules/.errant-lock
+if [ ! -f "$stamp" ] || ! cmp -s package-lock.json "$stamp"; then
+  npm ci --no-audit --no-fund --loglevel=error
+  cp package-lock.json "$stamp"
+fi
+
+echo "== wasm-bindgen $version: web/pkg (ES module), target/web/pkg-node (nodejs)"
+rm -rf web/pkg "$out/pkg-web" "$out/pkg-node"
+"$bindgen" --target web --no-typescript --out-dir "$out/pkg-web" "$wasm"
+"$bindgen" --target nodejs --no-typescript --out-dir "$out/pkg-node" "$wasm"
+if [ "${ERRANT_WASM_OPT:-1}" = 1 ]; then
+  # wasm-opt -O3: measured 285 -> 249 KB raw, 116 -> 109 KB gzipped, the 36 runs 4 % faster.
+  # Binaryen keeps IEEE float semantics; the node test checks this very module bit for bit
+  # against the host. Both targets' modules are one file (wasm-bindgen writes the same bytes),
+  # so it is optimised once.
+  web_bg=$out/pkg-web/errant_wasm_bg.wasm
+  node_bg=$out/pkg-node/errant_wasm_bg.wasm
+  cmp -s "$web_bg" "$node_bg" || { echo "build-web: the web and nodejs modules differ" >&2; exit 1; }
+  node_modules/binaryen/bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals --enable-multivalue --enable-reference-types \
+    "$web_bg" -o "$web_bg.opt"
+  mv "$web_bg.opt" "$web_bg"
+  cp "$web_bg" "$node_bg"
+fi
+mkdir -p web/pkg
+cp "$out/pkg-web/errant_wasm.js" "$out/pkg-web/errant_wasm_bg.wasm" web/pkg/
+
+echo "== web/vendor"
+mkdir -p web/vendor
+cp node_modules/plotly.js-basic-dist-min/plotly-basic.min.js web/vendor/
+cp node_modules/plotly.js-basic-dist-min/LICENSE web/vendor/plotly-LICENSE.txt
+
+echo "== the page's weight (what a browser fetches; gzip -9 for the compressed figure)"
+total=0
+total_gz=0
+while read -r f; do
+  raw=$(stat -c %s "$f")
+  gz=$(gzip -9 -c "$f" | wc -c)
+  total=$((total + raw))
+  total_gz=$((total_gz + gz))
+  printf '   %-34s %9d B  gz %8d B\n' "${f#web/}" "$raw" "$gz"
+done < <(find web -type f \( -name '*.html' -o -name '*.js' -o -name '*.css' -o -name '*.wasm' \) \
+           -not -path 'web/test/*' | sort)
+printf '   %-34s %9d B  gz %8d B\n' "total" "$total" "$total_gz"
+echo "== built: serve with  python3 -m http.server -b 127.0.0.1 -d web 8080"

@@ -1,0 +1,159 @@
+//! The `#[wasm_bindgen]` exports: conversions only, over [`crate::native`]. The crate docs give
+//! the JavaScript API.
+
+use js_sys::{Array, Float64Array, Object, Reflect, JSON};
+use wasm_bindgen::prelude::*;
+
+use crate::native::{self, TRAJECTORY_STRIDE};
+use errant_core::paper;
+use errant_core::vehicle::VehicleParams;
+use errant_core::Error;
+
+/// A core error as a thrown JS `Error`: `message` the core's message, `field` its field path.
+fn js_error(err: &Error) -> JsValue {
+    let (message, field) = native::error_parts(err);
+    let e = js_sys::Error::new(&message);
+    e.set_name("ErrantError");
+    let _ = Reflect::set(&e, &"field".into(), &field.into());
+    e.into()
+}
+
+/// Parses JSON text that the core wrote (always valid UTF-8 JSON) into JS values.
+fn parse_json(bytes: &[u8]) -> Result<JsValue, JsValue> {
+    let text = core::str::from_utf8(bytes).map_err(|_| JsValue::from_str("non-UTF-8 output"))?;
+    JSON::parse(text)
+}
+
+fn set(target: &JsValue, key: &str, value: &JsValue) -> Result<(), JsValue> {
+    Reflect::set(target, &key.into(), value).map(|_| ())
+}
+
+fn numbers(values: &[f64]) -> Array {
+    values.iter().map(|&v| JsValue::from_f64(v)).collect()
+}
+
+fn optional(value: Option<f64>) -> JsValue {
+    value.map_or(JsValue::NULL, JsValue::from_f64)
+}
+
+/// The core's version.
+#[wasm_bindgen]
+pub fn version() -> String {
+    errant_core::VERSION.into()
+}
+
+/// The vehicle presets, as `errant vehicles` prints them: an array of plain objects.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsValue> {
+    let json = native::presets_json().map_err(|e| js_error(&e))?;
+    parse_json(&json)
+}
+
+/// Every vehicle parameter: `[{name, path, min, max, doc}]`, in the core's table order.
+#[wasm_bindgen(js_name = vehicleFields)]
+pub fn vehicle_fields() -> Result<Array, JsValue> {
+    let out = Array::new();
+    for spec in VehicleParams::FIELDS {
+        let o: JsValue = Object::new().into();
+        set(&o, "name", &spec.name.into())?;
+        set(&o, "path", &spec.path.into())?;
+        set(&o, "min", &spec.min.into())?;
+        set(&o, "max", &spec.max.into())?;
+        set(&o, "doc", &spec.doc.into())?;
+        out.push(&o);
+    }
+    Ok(out)
+}
+
+/// The trajectory's field names, in the order of the flat `Float64Array`.
+#[wasm_bindgen(js_name = trajectoryFields)]
+pub fn trajectory_fields() -> Array {
+    native::trajectory_fields()
+        .iter()
+        .map(|&name| JsValue::from_str(name))
+        .collect()
+}
+
+/// Runs one scenario (JSON text, as `cargo errant run` reads it). Returns the CLI's result
+/// object with `trajectory` a row-major `Float64Array` (see the crate docs), plus
+/// `trajectory_fields`, `trajectory_stride` and `samples`. Throws the core's error, with `field`.
+#[wasm_bindgen]
+pub fn run(scenario_json: &str) -> Result<JsValue, JsValue> {
+    let out = native::run_scenario(scenario_json.as_bytes()).map_err(|e| js_error(&e))?;
+    let result = parse_json(&out.summary_json)?;
+    set(
+        &result,
+        "trajectory",
+        &Float64Array::from(out.trajectory.as_slice()).into(),
+    )?;
+    set(&result, "trajectory_fields", &trajectory_fields().into())?;
+    set(
+        &result,
+        "trajectory_stride",
+        &(TRAJECTORY_STRIDE as f64).into(),
+    )?;
+    set(&result, "samples", &(out.samples as f64).into())?;
+    Ok(result)
+}
+
+/// The median of a scenario (JSON text), for drawing: `{breaks_y_m: [entry edge, entry toe,
+/// far toe, far edge], barrier_y_m (or null), rounding_m, profile: Float64Array [y0, z0, y1, z1,
+/// ...]}`, the ground's height from the core's terrain. Throws as [`run`] does.
+#[wasm_bindgen]
+pub fn median(scenario_json: &str) -> Result<JsValue, JsValue> {
+    let m = native::median_profile(scenario_json.as_bytes()).map_err(|e| js_error(&e))?;
+    let o: JsValue = Object::new().into();
+    set(&o, "breaks_y_m", &numbers(&m.breaks_y_m).into())?;
+    set(&o, "barrier_y_m", &optional(m.barrier_y_m))?;
+    set(&o, "rounding_m", &m.rounding_m.into())?;
+    set(
+        &o,
+        "profile",
+        &Float64Array::from(m.profile.as_slice()).into(),
+    )?;
+    Ok(o)
+}
+
+/// The paper's published numbers, from the core's one copy ([`errant_core::paper`]):
+/// `{slopes, angles_deg, speed_kmh, width_m, depth_m, table1: [{preset, energy_loss_ratio,
+/// mu_over_mu0, yaw_increase_rate, longitudinal_speed_change_rate, roll_change_deg}],
+/// table2: {mean_m, std_m}}`. Each Table 1 row holds nine values, slope-major (1:4 at 5, 10,
+/// 15 deg, then 1:5, then 1:6); Table 2 one value per slope.
+#[wasm_bindgen(js_name = paperTables)]
+pub fn paper_tables() -> Result<JsValue, JsValue> {
+    let o: JsValue = Object::new().into();
+    set(&o, "slopes", &numbers(&paper::SLOPES).into())?;
+    set(&o, "angles_deg", &numbers(&paper::ANGLES_DEG).into())?;
+    set(&o, "speed_kmh", &paper::SPEED_KMH.into())?;
+    set(&o, "width_m", &paper::MEDIAN_WIDTH_M.into())?;
+    set(&o, "depth_m", &paper::MEDIAN_DEPTH_M.into())?;
+    let tables = Array::new();
+    for t in &paper::TABLE1 {
+        let row: JsValue = Object::new().into();
+        set(&row, "preset", &t.preset.into())?;
+        set(
+            &row,
+            "energy_loss_ratio",
+            &numbers(&t.energy_loss_ratio).into(),
+        )?;
+        set(&row, "mu_over_mu0", &numbers(&t.mu_over_mu0).into())?;
+        set(
+            &row,
+            "yaw_increase_rate",
+            &numbers(&t.yaw_increase_rate).into(),
+        )?;
+        set(
+            &row,
+            "longitudinal_speed_change_rate",
+            &numbers(&t.longitudinal_speed_change_rate).into(),
+        )?;
+        set(&row, "roll_change_deg", &numbers(&t.roll_change_deg).into())?;
+        tables.push(&row);
+    }
+    set(&o, "table1", &tables.into())?;
+    let t2: JsValue = Object::new().into();
+    set(&t2, "mean_m", &numbers(&paper::TABLE2_MEAN_M).into())?;
+    set(&t2, "std_m", &numbers(&paper::TABLE2_STD_M).into())?;
+    set(&o, "table2", &t2)?;
+    Ok(o)
+}

@@ -1,0 +1,52 @@
+//! # errant-wasm
+//!
+//! The browser's thin adapter over [`errant_core`]: wasm-bindgen bindings and nothing else. The
+//! core is `no_std` and fixed-allocation and never names wasm-bindgen; this crate may use `std`
+//! and `Vec` to hand results to JavaScript.
+//!
+//! It is in two halves:
+//!
+//! - [`native`]: plain Rust, testable on the host. It parses a scenario with the core's
+//!   [`config::scenario::parse_scenario`](errant_core::config::scenario::parse_scenario), runs it
+//!   ([`run::record`](errant_core::run::record)) into the same trajectory capacity as the CLI,
+//!   writes the summary with the core's own JSON writer (so the browser, the CLI and the firmware
+//!   read one format) and flattens the trajectory into one `Vec<f64>`.
+//! - [`js`]: the `#[wasm_bindgen]` exports over it, which only convert: JSON text to JS objects,
+//!   the flat trajectory to a `Float64Array`, a core [`Error`](errant_core::Error) to a thrown JS
+//!   `Error`.
+//!
+//! ## The JavaScript API (ES module from `wasm-bindgen --target web`)
+//!
+//! ```text
+//! version()              -> "0.1.0"                        the core's version
+//! presets()              -> [{name, label, mass_kg, ..., sources}, ...]   as `errant vehicles`
+//! vehicleFields()        -> [{name, path, min, max, doc}, ...]   every vehicle parameter
+//! trajectoryFields()     -> ["t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg",
+//!                            "heading_deg", "speed_mps", "phase"]
+//! run(scenarioJson)      -> {version, scenario, end, contact, impact, impacts, metrics,
+//!                            verdict, steps, end_time_s, digest,   (as `errant run`)
+//!                            trajectory: Float64Array, trajectory_fields: [...],
+//!                            trajectory_stride: 9, samples: n}
+//! median(scenarioJson)   -> {breaks_y_m, barrier_y_m, rounding_m, profile: Float64Array}
+//! paperTables()          -> {slopes, angles_deg, ..., table1: [...], table2: {mean_m, std_m}}
+//! ```
+//!
+//! `run` takes the scenario as JSON text, exactly what `cargo errant run` reads; its result
+//! holds the same fields as the CLI's output, as plain JS values (numbers, strings, `null`),
+//! except `trajectory`: one `Float64Array` of `samples * trajectory_stride` numbers,
+//! **row-major**, sample `i`'s field `j` at `trajectory[i * stride + j]`, the fields in the order
+//! of `trajectory_fields` (the core's
+//! [`Sample::FIELDS`](errant_core::run::Sample::FIELDS): the CLI's trajectory columns, the phase,
+//! 0 before the impact and 1 after, as 0.0 or 1.0). Numbers cross as
+//! shortest round-trip decimal text (ryu) and `JSON.parse`, which restores every f64 bit for bit,
+//! or as raw f64 in the array, so the page sees the host's numbers exactly.
+//!
+//! A bad scenario, or a run that fails, throws a JS `Error` whose `message` is the core's
+//! message (its `Display`) and whose `field` is the core's field path (`median.slope`,
+//! `encroachment.speed_kmh`, `""` when it names none), as the CLI's `{"error", "field"}`.
+
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod js;
+pub mod native;

@@ -1,0 +1,128 @@
+//! The adapter's plain-Rust half: everything [`crate::js`] exports, as Rust values, testable on
+//! the host.
+
+use errant_core::config::scenario::parse_scenario;
+use errant_core::config::write::{self, TRAJECTORY_CAPACITY};
+use errant_core::run::{self, Sample, Trajectory};
+use errant_core::terrain::Terrain;
+use errant_core::Error;
+
+/// Fields of one trajectory sample in the flat array: those of [`Sample::FIELDS`], the columns
+/// of the CLI's trajectory in its order (the phase last, as 0.0 or 1.0).
+pub const TRAJECTORY_STRIDE: usize = Sample::FIELDS.len();
+
+/// First size of an output buffer, bytes: the presets array (about 60 KiB) fits.
+const FIRST_BUFFER: usize = 1 << 17;
+
+/// Largest output buffer tried, bytes; past it the core's `BufferFull` is passed on.
+const BUFFER_LIMIT: usize = 1 << 26;
+
+/// The names of the trajectory's fields, in the flat array's order.
+pub fn trajectory_fields() -> [&'static str; TRAJECTORY_STRIDE] {
+    Sample::FIELDS
+}
+
+/// The samples as one row-major array: sample `i`'s field `j` at `i * TRAJECTORY_STRIDE + j`.
+pub fn flatten(samples: &[Sample]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(samples.len() * TRAJECTORY_STRIDE);
+    for s in samples {
+        out.extend_from_slice(&s.values());
+    }
+    out
+}
+
+/// Runs a writer of the core into a buffer doubled until the output fits.
+fn write_grown(mut write: impl FnMut(&mut [u8]) -> Result<usize, Error>) -> Result<Vec<u8>, Error> {
+    let mut buf = vec![0u8; FIRST_BUFFER];
+    loop {
+        match write(&mut buf) {
+            Ok(n) => {
+                buf.truncate(n);
+                return Ok(buf);
+            }
+            Err(Error::BufferFull { .. }) if buf.len() < BUFFER_LIMIT => {
+                let grown = 2 * buf.len();
+                buf.resize(grown, 0);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// The presets as the JSON array of `errant vehicles`.
+pub fn presets_json() -> Result<Vec<u8>, Error> {
+    write_grown(write::write_presets)
+}
+
+/// One run, ready to hand over.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOutput {
+    /// The CLI's result object (`errant run`) with an empty trajectory: the summary.
+    pub summary_json: Vec<u8>,
+    /// The trajectory, row-major, [`TRAJECTORY_STRIDE`] numbers a sample.
+    pub trajectory: Vec<f64>,
+    /// Samples in [`RunOutput::trajectory`].
+    pub samples: usize,
+}
+
+/// Parses, runs and summarises one scenario (JSON text, as `errant run` reads it), recording
+/// the trajectory into the CLI's capacity ([`TRAJECTORY_CAPACITY`]) so that both thin it alike.
+pub fn run_scenario(text: &[u8]) -> Result<RunOutput, Error> {
+    let scenario = parse_scenario(text)?;
+    let mut trajectory: Box<Trajectory<TRAJECTORY_CAPACITY>> = Box::default();
+    let result = run::record(&scenario, &mut trajectory)?;
+    let summary_json = write_grown(|buf| write::write_run(&scenario, &result, &[], buf))?;
+    let samples = trajectory.samples();
+    Ok(RunOutput {
+        summary_json,
+        trajectory: flatten(samples),
+        samples: samples.len(),
+    })
+}
+
+/// Spacing of [`MedianProfile::profile`]'s points, m: well under the slope breaks' rounding
+/// length (1.2 m), so the rounded breaks show as curves.
+pub const PROFILE_STEP_M: f64 = 0.05;
+
+/// Flat ground drawn beyond each edge of the median, m.
+pub const PROFILE_MARGIN_M: f64 = 4.0;
+
+/// The median of a scenario, for drawing: its breaks and the ground's height across it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MedianProfile {
+    /// The slope breaks: entry edge, entry toe, far toe, far edge (decreasing y), m.
+    pub breaks_y_m: [f64; 4],
+    /// The barrier face's y, m, if there is a barrier.
+    pub barrier_y_m: Option<f64>,
+    /// Rounding length of the breaks, m.
+    pub rounding_m: f64,
+    /// `[y0, z0, y1, z1, ...]`, m, from [`PROFILE_MARGIN_M`] beyond the far edge to as far
+    /// beyond the entry edge, every [`PROFILE_STEP_M`]: the core's ground height.
+    pub profile: Vec<f64>,
+}
+
+/// The median of a scenario (JSON text, as `errant run` reads it), from the core's terrain.
+pub fn median_profile(text: &[u8]) -> Result<MedianProfile, Error> {
+    let scenario = parse_scenario(text)?;
+    let terrain = Terrain::new(&scenario.median)?;
+    let from = terrain.far_edge_y_m() - PROFILE_MARGIN_M;
+    let to = terrain.entry_edge_y_m() + PROFILE_MARGIN_M;
+    let n = ((to - from) / PROFILE_STEP_M).ceil() as usize;
+    let mut profile = Vec::with_capacity(2 * (n + 1));
+    for i in 0..=n {
+        let y = (from + i as f64 * PROFILE_STEP_M).min(to);
+        profile.push(y);
+        profile.push(terrain.height_m(0.0, y));
+    }
+    Ok(MedianProfile {
+        breaks_y_m: terrain.breaks_y_m(),
+        barrier_y_m: terrain.barrier_y_m(),
+        rounding_m: terrain.rounding_m(),
+        profile,
+    })
+}
+
+/// The core's message for an error (its `Display`) and its field path.
+pub fn error_parts(err: &Error) -> (String, &'static str) {
+    (err.to_string(), err.field())
+}

@@ -1,0 +1,395 @@
+// The figures, drawn with Plotly (window.Plotly, the basic bundle): zoom, pan, hover read-outs,
+// legend toggles and PNG export come with it.
+import { Track, metricsOf } from './engine.js';
+
+export const SLOPE_COLOURS = { 4: '#d62728', 5: '#ff7f0e', 6: '#1f77b4' };
+const CURRENT = '#111';
+const GROUND = '#8c6d46';
+const BARRIER = '#444';
+/** Drawn height of the barrier in the cross-section, m: schematic (a concrete barrier is ~0.8 m). */
+const BARRIER_HEIGHT_M = 0.8;
+
+const CONFIG = {
+  responsive: true,
+  displaylogo: false,
+  toImageButtonOptions: { format: 'png', scale: 2 },
+  modeBarButtonsToRemove: ['lasso2d', 'select2d'],
+};
+
+function layoutBase(extra) {
+  return {
+    margin: { l: 55, r: 15, t: 10, b: 40 },
+    font: { size: 11 },
+    hovermode: 'closest',
+    legend: { orientation: 'h', y: -0.18 },
+    ...extra,
+  };
+}
+
+export function slopeColour(n) {
+  return SLOPE_COLOURS[n] || '#7f7f7f';
+}
+
+/** A run's phases as separate index ranges: [[phase, from, to], ...], contiguous. */
+function phaseRuns(track) {
+  const ph = track.col('phase');
+  const out = [];
+  let from = 0;
+  for (let i = 1; i <= track.length; i++) {
+    if (i === track.length || ph[i] !== ph[from]) {
+      // Each piece includes the first sample of the next so that the line stays joined.
+      out.push([ph[from], from, Math.min(i, track.length - 1)]);
+      from = i;
+    }
+  }
+  return out;
+}
+
+/** Where a run first touched the barrier, [x, y] in m (the contact point, else the CG). */
+export function contactPoint(result) {
+  const c = result.contact;
+  if (!c) return null;
+  if (Array.isArray(c.point_m)) return c.point_m;
+  return [c.x_m, c.y_m];
+}
+
+export function contactTime(result) {
+  return result.impact?.time_s ?? result.contact?.time_s ?? null;
+}
+
+/** The plan view: median lines, the study runs by slope, impact points, the current run. */
+export function drawPlan(div, { median, scenario, study, current, selectedKey, visibleKey, u, presetLabel }) {
+  const L = u.len;
+  const traces = [];
+  const xs = [];
+  let shown = 0;
+  for (const [i, run] of (study || []).entries()) {
+    const tr = run.track;
+    const x = tr.col('x_m');
+    xs.push(x[0], x[x.length - 1]);
+    const visible = visibleKey(run);
+    if (visible) shown++;
+    const selected = selectedKey === `study-${i}`;
+    traces.push({
+      uid: `study-${i}`,
+      type: 'scatter',
+      mode: 'lines',
+      x: x.map(L),
+      y: tr.col('y_m').map(L),
+      line: { color: slopeColour(run.slope), width: selected ? 3.5 : 1.3 },
+      opacity: selected ? 1 : 0.75,
+      name: `1:${run.slope}`,
+      legendgroup: `slope-${run.slope}`,
+      showlegend: false,
+      visible,
+      hovertemplate: `${presetLabel(run.preset)}, 1:${run.slope}, ${run.angle_deg}°<br>x %{x:.2f}, y %{y:.2f}<extra></extra>`,
+    });
+  }
+  // One legend entry per slope (a toggle for its group).
+  for (const n of [...new Set((study || []).map((r) => r.slope))]) {
+    traces.push({
+      uid: `legend-slope-${n}`,
+      type: 'scatter',
+      mode: 'lines',
+      x: [null],
+      y: [null],
+      line: { color: slopeColour(n), width: 2 },
+      name: `study 1:${n}`,
+      legendgroup: `slope-${n}`,
+      hoverinfo: 'skip',
+    });
+  }
+  const impacts = (study || []).filter(visibleKey).map((r) => contactPoint(r.result)).filter(Boolean);
+  if (impacts.length) {
+    traces.push({
+      uid: 'impacts',
+      type: 'scatter',
+      mode: 'markers',
+      x: impacts.map((p) => L(p[0])),
+      y: impacts.map((p) => L(p[1])),
+      marker: { symbol: 'x', size: 6, color: '#333' },
+      name: 'barrier contact',
+      hovertemplate: 'contact x %{x:.2f}, y %{y:.2f}<extra></extra>',
+    });
+  }
+  if (current) {
+    const tr = current.track;
+    const x = tr.col('x_m');
+    const y = tr.col('y_m');
+    xs.push(x[0], x[x.length - 1]);
+    for (const [phase, from, to] of phaseRuns(tr)) {
+      traces.push({
+        uid: `current-${phase}-${from}`,
+        type: 'scatter',
+        mode: 'lines',
+        x: x.slice(from, to + 1).map(L),
+        y: y.slice(from, to + 1).map(L),
+        line: { color: CURRENT, width: 2.5, dash: phase ? 'dash' : 'solid' },
+        name: phase ? 'this run, after the impact' : 'this run',
+        hovertemplate: 't %{customdata:.2f} s<br>x %{x:.2f}, y %{y:.2f}<extra>this run</extra>',
+        customdata: tr.col('t_s').slice(from, to + 1),
+      });
+    }
+    const p = contactPoint(current.result);
+    if (p) {
+      traces.push({
+        uid: 'current-contact',
+        type: 'scatter',
+        mode: 'markers',
+        x: [L(p[0])],
+        y: [L(p[1])],
+        marker: { symbol: 'x', size: 11, color: CURRENT, line: { width: 2 } },
+        name: 'this run: contact',
+        hovertemplate: 'contact x %{x:.2f}, y %{y:.2f}<extra></extra>',
+      });
+    }
+  }
+  const finite = xs.filter(Number.isFinite);
+  const x0 = Math.min(0, ...finite) - 5;
+  const x1 = Math.max(10, ...finite) + 5;
+  const shapes = [];
+  const annotations = [];
+  const hline = (y, style, label) => {
+    shapes.push({ type: 'line', xref: 'x', yref: 'y', x0: L(x0 - 1000), x1: L(x1 + 1000), y0: L(y), y1: L(y), line: style, layer: 'below' });
+    if (label) annotations.push({ xref: 'paper', x: 0.005, xanchor: 'left', y: L(y), yanchor: 'bottom', text: label, showarrow: false, font: { size: 10, color: '#555' } });
+  };
+  if (median) {
+    const [entryEdge, entryToe, farToe, farEdge] = median.breaks_y_m;
+    hline(entryEdge, { color: '#999', width: 2 }, 'entry edge');
+    hline(farEdge, { color: '#999', width: 2 }, 'far edge (opposing traffic)');
+    hline(entryToe, { color: GROUND, width: 1, dash: 'dot' }, entryToe !== farToe ? 'toe' : 'bottom');
+    if (farToe !== entryToe) hline(farToe, { color: GROUND, width: 1, dash: 'dot' }, null);
+    if (median.barrier_y_m !== null) hline(median.barrier_y_m, { color: BARRIER, width: 4 }, 'barrier');
+  }
+  // The study's own toes (each slope's median differs there), when the study is drawn.
+  if (study && study.length && scenario) {
+    const half = 0.5 * (scenario?.median?.width_m ?? 22.86);
+    const depth = scenario?.median?.depth_m ?? 1.905;
+    for (const n of [...new Set(study.map((r) => r.slope))]) {
+      for (const y of [half - n * depth, -half + n * depth]) {
+        hline(y, { color: slopeColour(n), width: 1, dash: 'dot' }, null);
+      }
+    }
+  }
+  const layout = layoutBase({
+    xaxis: { title: { text: `x along the road (${u.lengthLabel})` }, range: [L(x0), L(x1)], zeroline: false },
+    yaxis: { title: { text: `y (${u.lengthLabel})` }, scaleanchor: 'x', scaleratio: 1, zeroline: false },
+    shapes,
+    annotations,
+    uirevision: 'plan',
+  });
+  div.dataset.studyTraces = String(traces.filter((t) => String(t.uid).startsWith('study-')).length);
+  div.dataset.studyShown = String(shown);
+  return Plotly.react(div, traces, layout, CONFIG);
+}
+
+function profileXY(median, u) {
+  const p = median.profile;
+  const y = [];
+  const z = [];
+  for (let i = 0; i < p.length; i += 2) {
+    y.push(u.len(p[i]));
+    z.push(u.len(p[i + 1]));
+  }
+  return { y, z };
+}
+
+function groundTraces(median, u) {
+  const { y, z } = profileXY(median, u);
+  const traces = [
+    { uid: 'ground', type: 'scatter', mode: 'lines', x: y, y: z, line: { color: GROUND, width: 2 }, name: 'ground', hovertemplate: 'y %{x:.2f}, z %{y:.3f}<extra>ground</extra>' },
+  ];
+  if (median.barrier_y_m !== null) {
+    const b = median.barrier_y_m;
+    // The ground's height under the barrier: the nearest profile point.
+    let zb = 0;
+    let best = Infinity;
+    for (let i = 0; i < median.profile.length; i += 2) {
+      const d = Math.abs(median.profile[i] - b);
+      if (d < best) { best = d; zb = median.profile[i + 1]; }
+    }
+    traces.push({ uid: 'barrier', type: 'scatter', mode: 'lines', x: [u.len(b), u.len(b)], y: [u.len(zb), u.len(zb + BARRIER_HEIGHT_M)], line: { color: BARRIER, width: 6 }, name: 'barrier (schematic height)', hoverinfo: 'skip' });
+  }
+  return traces;
+}
+
+function sectionAxes(u, exaggerated = true) {
+  return {
+    xaxis: { title: { text: `y (${u.lengthLabel}): entry side on the left` }, autorange: 'reversed', zeroline: false },
+    yaxis: { title: { text: `z (${u.lengthLabel})${exaggerated ? ', exaggerated' : ''}` }, zeroline: false },
+  };
+}
+
+/** The cross-section y-z: the ground, the barrier, the CG path of the chosen run. */
+export function drawSection(div, { median, run, u }) {
+  const traces = median ? groundTraces(median, u) : [];
+  if (run) {
+    const tr = run.track;
+    const y = tr.col('y_m');
+    const z = tr.col('z_m');
+    for (const [phase, from, to] of phaseRuns(tr)) {
+      traces.push({
+        uid: `path-${phase}-${from}`,
+        type: 'scatter',
+        mode: 'lines',
+        x: y.slice(from, to + 1).map(u.len),
+        y: z.slice(from, to + 1).map(u.len),
+        line: { color: run.colour || CURRENT, width: 2, dash: phase ? 'dash' : 'solid' },
+        name: phase ? 'CG after the impact' : 'CG path',
+        customdata: tr.col('t_s').slice(from, to + 1),
+        hovertemplate: 't %{customdata:.2f} s<br>y %{x:.2f}, z %{y:.3f}<extra></extra>',
+      });
+    }
+  }
+  const layout = layoutBase({ ...sectionAxes(u), uirevision: 'section', margin: { l: 55, r: 15, t: 30, b: 40 } });
+  layout.legend = { orientation: 'h', x: 0, y: 1.02, yanchor: 'bottom' };
+  return Plotly.react(div, traces, layout, CONFIG);
+}
+
+/** Speed, heading, roll and lateral position against time, the impact marked. */
+export function drawHistories(div, { run, u }) {
+  const tr = run.track;
+  const t = tr.col('t_s');
+  const rows = [
+    { name: `speed (${u.speedLabel})`, y: tr.col('speed_mps').map(u.speed) },
+    { name: 'heading ψ (deg)', y: tr.col('heading_deg') },
+    { name: 'roll (deg)', y: tr.col('roll_deg') },
+    { name: `lateral y (${u.lengthLabel})`, y: tr.col('y_m').map(u.len) },
+  ];
+  const n = rows.length;
+  const gap = 0.04;
+  const h = (1 - gap * (n - 1)) / n;
+  const layout = layoutBase({ showlegend: false, hovermode: 'x unified', margin: { l: 60, r: 15, t: 10, b: 40 }, uirevision: 'history' });
+  const traces = rows.map((r, i) => {
+    const axis = i === 0 ? '' : String(i + 1);
+    const top = 1 - i * (h + gap);
+    layout[`yaxis${axis}`] = { domain: [top - h, top], title: { text: r.name, font: { size: 10 } }, zeroline: false };
+    layout[`xaxis${axis}`] = { anchor: `y${axis}`, matches: i === 0 ? undefined : 'x', showticklabels: i === n - 1, title: i === n - 1 ? { text: 'time from the edge (s)' } : undefined };
+    return { type: 'scatter', mode: 'lines', x: t, y: r.y, xaxis: `x${axis}`, yaxis: `y${axis}`, name: r.name, line: { color: run.colour || CURRENT, width: 1.8 } };
+  });
+  const ti = contactTime(run.result);
+  layout.shapes = ti === null ? [] : [{ type: 'line', xref: 'x', yref: 'paper', x0: ti, x1: ti, y0: 0, y1: 1, line: { color: '#b3261e', dash: 'dash', width: 1.5 } }];
+  layout.annotations = ti === null ? [] : [{ xref: 'x', yref: 'paper', x: ti, y: 1, yanchor: 'bottom', text: 'impact', showarrow: false, font: { size: 10, color: '#b3261e' } }];
+  return Plotly.react(div, traces, layout, CONFIG);
+}
+
+/** The vehicle's plan outline at (x, y, heading), body corners from its parameters. */
+export function outline(vehicle, x, y, headingDeg) {
+  const a = vehicle.sprung_cg_to_front_axle_m;
+  const front = a + vehicle.front_overhang_m;
+  const rear = vehicle.wheelbase_m - a + vehicle.rear_overhang_m;
+  const w = vehicle.overall_width_m / 2;
+  const psi = (headingDeg * Math.PI) / 180;
+  const c = Math.cos(psi);
+  const s = Math.sin(psi);
+  const body = [[front, w], [front, -w], [-rear, -w], [-rear, w], [front, w], [front + 0.0, 0]];
+  const pts = body.slice(0, 5).map(([X, Y]) => [x + X * c - Y * s, y + X * s + Y * c]);
+  // A nose mark: a line from the centre of the front to the CG shows which way it points.
+  return { x: pts.map((p) => p[0]), y: pts.map((p) => p[1]), nose: [x + front * c, y + front * s] };
+}
+
+/** The body's section seen along the road: a box of the body's width, rolled, at the CG. */
+export function sectionBox(vehicle, y, z, rollDeg) {
+  const w = vehicle.overall_width_m / 2;
+  const h = vehicle.sprung_cg_height_m;
+  const bottom = -0.75 * h;
+  const top = 1.1 * h;
+  const phi = (rollDeg * Math.PI) / 180;
+  const c = Math.cos(phi);
+  const s = Math.sin(phi);
+  // Body (Y left, Z up) rotated by roll about the x axis (+roll: right side, -Y, down).
+  const corners = [[w, bottom], [-w, bottom], [-w, top], [w, top], [w, bottom]];
+  const pts = corners.map(([Y, Z]) => [y + Y * c - Z * s, z + Y * s + Z * c]);
+  return { y: pts.map((p) => p[0]), z: pts.map((p) => p[1]) };
+}
+
+/** The playback's two small views; `update(t)` moves the vehicle. */
+export function playback(planDiv, sectionDiv, { run, median, u }) {
+  const tr = run.track;
+  const vehicle = run.result.scenario.vehicle;
+  const x = tr.col('x_m');
+  const y = tr.col('y_m');
+  const planTraces = [
+    { type: 'scatter', mode: 'lines', x: x.map(u.len), y: y.map(u.len), line: { color: '#aaa', width: 1 }, name: 'path', hoverinfo: 'skip' },
+    { type: 'scatter', mode: 'lines', x: [], y: [], fill: 'toself', fillcolor: 'rgba(42,93,176,0.35)', line: { color: '#2a5db0', width: 1.5 }, name: 'vehicle', hoverinfo: 'skip' },
+    { type: 'scatter', mode: 'markers', x: [], y: [], marker: { size: 5, color: '#2a5db0' }, name: 'front', hoverinfo: 'skip' },
+  ];
+  const shapes = [];
+  if (median) {
+    const [entryEdge, , , farEdge] = median.breaks_y_m;
+    const xr = [Math.min(...x) - 20, Math.max(...x) + 20];
+    for (const e of [entryEdge, farEdge]) shapes.push({ type: 'line', x0: u.len(xr[0]), x1: u.len(xr[1]), y0: u.len(e), y1: u.len(e), line: { color: '#999', width: 2 }, layer: 'below' });
+    if (median.barrier_y_m !== null) shapes.push({ type: 'line', x0: u.len(xr[0]), x1: u.len(xr[1]), y0: u.len(median.barrier_y_m), y1: u.len(median.barrier_y_m), line: { color: BARRIER, width: 4 }, layer: 'below' });
+  }
+  const xs = x.map(u.len);
+  const pad = u.len(4);
+  const planLayout = layoutBase({
+    showlegend: false,
+    margin: { l: 45, r: 8, t: 5, b: 35 },
+    xaxis: { range: [Math.min(...xs) - pad, Math.max(...xs) + pad], title: { text: `x (${u.lengthLabel})` } },
+    yaxis: { scaleanchor: 'x', scaleratio: 1, title: { text: `y (${u.lengthLabel})` } },
+    shapes,
+  });
+  const sectionTraces = median ? groundTraces(median, u) : [];
+  const boxIndex = sectionTraces.length;
+  sectionTraces.push({ type: 'scatter', mode: 'lines', x: [], y: [], fill: 'toself', fillcolor: 'rgba(42,93,176,0.35)', line: { color: '#2a5db0', width: 1.5 }, name: 'body (schematic)', hoverinfo: 'skip' });
+  const sectionLayout = layoutBase({ showlegend: false, margin: { l: 45, r: 8, t: 5, b: 35 }, ...sectionAxes(u, false) });
+  sectionLayout.yaxis.scaleanchor = 'x';
+  sectionLayout.yaxis.scaleratio = 1;
+  const ready = Promise.all([Plotly.react(planDiv, planTraces, planLayout, CONFIG), Plotly.react(sectionDiv, sectionTraces, sectionLayout, CONFIG)]);
+  const t = tr.col('t_s');
+  const duration = t[t.length - 1];
+  let pending = null;
+  let busy = false;
+  // The views follow the vehicle (a window of FOLLOW_M either side), to scale.
+  const FOLLOW_PLAN_M = 14;
+  const FOLLOW_SECTION_M = 4;
+  async function draw(time) {
+    const px = tr.at('x_m', time);
+    const py = tr.at('y_m', time);
+    const pz = tr.at('z_m', time);
+    const o = outline(vehicle, px, py, tr.at('heading_deg', time));
+    const b = sectionBox(vehicle, py, pz, tr.at('roll_deg', time));
+    const L = u.len;
+    await Plotly.update(
+      planDiv,
+      { x: [o.x.map(L), [L(o.nose[0])]], y: [o.y.map(L), [L(o.nose[1])]] },
+      { 'xaxis.range': [L(px - FOLLOW_PLAN_M), L(px + FOLLOW_PLAN_M)], 'yaxis.range': [L(py - FOLLOW_PLAN_M / 2), L(py + FOLLOW_PLAN_M / 2)] },
+      [1, 2],
+    );
+    await Plotly.update(
+      sectionDiv,
+      { x: [b.y.map(L)], y: [b.z.map(L)] },
+      { 'xaxis.range': [L(py + FOLLOW_SECTION_M), L(py - FOLLOW_SECTION_M)], 'yaxis.range': [L(pz - 2.5), L(pz + 2)] },
+      [boxIndex],
+    );
+  }
+  // Frames coalesce: while one draws, only the latest request waits.
+  async function update(time) {
+    pending = time;
+    if (busy) return;
+    busy = true;
+    await ready;
+    while (pending !== null) {
+      const next = pending;
+      pending = null;
+      await draw(next);
+    }
+    busy = false;
+  }
+  return { duration, update, ready };
+}
+
+/** Table 2, ours beside the paper's, as grouped bars with the standard deviation. */
+export function drawTable2Chart(div, { table2, paper, u }) {
+  const labels = paper.slopes.map((n) => `1:${n}`);
+  const ours = table2.map((r) => (r.mean === null ? null : u.len(r.mean)));
+  const traces = [
+    { type: 'bar', name: 'paper', x: labels, y: paper.table2.mean_m.map(u.len), error_y: { type: 'data', array: paper.table2.std_m.map(u.len), visible: true }, marker: { color: '#9aa5b1' } },
+    { type: 'bar', name: 'errant', x: labels, y: ours, error_y: { type: 'data', array: table2.map((r) => (r.std === null ? null : u.len(r.std))), visible: true }, marker: { color: '#2a5db0' } },
+  ];
+  const layout = layoutBase({ barmode: 'group', yaxis: { title: { text: `max lateral displacement (${u.lengthLabel})` } }, legend: { orientation: 'h', y: 1.12 } });
+  return Plotly.react(div, traces, layout, CONFIG);
+}
+
+export { Track, metricsOf };

@@ -1,0 +1,146 @@
+// The form <-> the scenario JSON <-> the URL.
+//
+// Each control names its scenario field in `data-path` (`median.slope`), the same path the
+// core's errors name, so an error lands beside its field. `data-kind` says how to read it:
+// `plain` (a number as typed), `length` (m, or ft in US units), `speed` (km/h, or mph), `name`
+// (a select's value), `bool` (a checkbox). A blank box means the core's default and is left out
+// of the scenario. The URL holds the fields given, in SI, plus `units`.
+import { SYSTEMS, formatInput } from './units.js';
+
+/** Sets `obj.a.b = value` for path `a.b`. */
+export function setPath(obj, path, value) {
+  const keys = path.split('.');
+  let o = obj;
+  for (const k of keys.slice(0, -1)) o = o[k] ??= {};
+  o[keys[keys.length - 1]] = value;
+}
+
+export function units(form) {
+  return form.querySelector('input[name=units]:checked')?.value === 'us' ? 'us' : 'si';
+}
+
+function controls(form) {
+  return [...form.querySelectorAll('[data-path]')];
+}
+
+/** The SI value of a numeric box, `undefined` when blank, or an error message. */
+function readNumber(el, system) {
+  const text = el.value.trim();
+  if (text === '') return { value: undefined };
+  const v = Number(text);
+  if (!Number.isFinite(v)) return { error: `${el.dataset.path}: "${text}" is not a number` };
+  const kind = el.dataset.kind;
+  if (kind === 'length' || kind === 'speed') return { value: SYSTEMS[system][kind].toSi(v) };
+  return { value: v };
+}
+
+/**
+ * Reads the form: `{scenario, given, errors}`. `given` maps each path given to its SI value
+ * (what the URL holds); `errors` are [{field, message}] found before the core sees anything
+ * (text that is not a number).
+ */
+export function readForm(form) {
+  const system = units(form);
+  const scenario = {};
+  const given = {};
+  const errors = [];
+  for (const el of controls(form)) {
+    const path = el.dataset.path;
+    if (el.type === 'radio') {
+      if (!el.checked) continue;
+      setPath(scenario, path, el.value);
+      if (el.value !== form.querySelector(`[data-path="${path}"]`).value) given[path] = el.value;
+      continue;
+    }
+    if (el.dataset.kind === 'bool') {
+      if (el.checked) {
+        setPath(scenario, path, true);
+        given[path] = 'true';
+      }
+      continue;
+    }
+    if (el.dataset.kind === 'name') {
+      const isDefault = el.value === (el.dataset.default ?? el.options[0]?.value);
+      if (path === 'vehicle.preset' || !isDefault) setPath(scenario, path, el.value);
+      if (!isDefault) given[path] = el.value;
+      continue;
+    }
+    const r = readNumber(el, system);
+    if (r.error) errors.push({ field: path, message: r.error });
+    else if (r.value !== undefined) {
+      setPath(scenario, path, r.value);
+      given[path] = r.value;
+    }
+  }
+  return { scenario, given, errors };
+}
+
+/** Fills the form from the URL's query (SI values). */
+export function fillFromUrl(form, search) {
+  const q = new URLSearchParams(search);
+  if (q.get('units') === 'us') form.querySelector('input[name=units][value=us]').checked = true;
+  const system = units(form);
+  for (const el of controls(form)) {
+    const path = el.dataset.path;
+    if (!q.has(path)) continue;
+    const raw = q.get(path);
+    if (el.type === 'radio') el.checked = el.value === raw;
+    else if (el.dataset.kind === 'bool') el.checked = raw === 'true';
+    else if (el.dataset.kind === 'name') el.value = raw;
+    else {
+      const v = Number(raw);
+      const kind = el.dataset.kind;
+      el.value = !Number.isFinite(v)
+        ? raw
+        : formatInput(kind === 'length' || kind === 'speed' ? SYSTEMS[system][kind].fromSi(v) : v);
+    }
+  }
+}
+
+/** The query string of the fields given (SI) and the units. */
+export function toQuery(given, system) {
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(given)) q.set(k, typeof v === 'number' ? String(v) : v);
+  if (system === 'us') q.set('units', 'us');
+  const s = q.toString();
+  return s ? `?${s}` : '';
+}
+
+/** Unit labels, and the defaults (`data-default`, SI) as placeholders in the unit system. */
+export function labelUnits(form, system) {
+  for (const el of controls(form)) {
+    const kind = el.dataset.kind;
+    if ((kind === 'length' || kind === 'speed') && el.dataset.default !== undefined) {
+      el.placeholder = formatInput(SYSTEMS[system][kind].fromSi(Number(el.dataset.default)));
+    }
+  }
+  for (const u of form.querySelectorAll('.unit')) u.textContent = SYSTEMS[system][u.dataset.unit].label;
+}
+
+/** Converts the numbers in the boxes between unit systems (after the units radio changed). */
+export function convertBoxes(form, from, to) {
+  for (const el of controls(form)) {
+    const kind = el.dataset.kind;
+    if (kind !== 'length' && kind !== 'speed') continue;
+    const text = el.value.trim();
+    if (text === '' || !Number.isFinite(Number(text))) continue;
+    el.value = formatInput(SYSTEMS[to][kind].fromSi(SYSTEMS[from][kind].toSi(Number(text))));
+  }
+  labelUnits(form, to);
+}
+
+/** Shows each error beside its field; errors naming no control go to the general line. */
+export function showErrors(form, errors, general) {
+  for (const el of form.querySelectorAll('.err[data-err-for]')) el.textContent = '';
+  for (const el of form.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+  general.textContent = '';
+  for (const { field, message } of errors) {
+    const slot = form.querySelector(`.err[data-err-for="${CSS.escape(field)}"]`);
+    if (slot) {
+      slot.textContent = message;
+      for (const el of form.querySelectorAll(`[data-path="${CSS.escape(field)}"]`)) el.setAttribute('aria-invalid', 'true');
+    } else {
+      general.textContent = message;
+    }
+  }
+}
