@@ -27,7 +27,7 @@ unit:
 cross:
 	.ci/build-core-cross.sh
 
-## firmware: the core on a Cortex-M4F in QEMU: output diffed with the host's, memory and work
+## firmware: the core in QEMU (Cortex-M4F, M7): one run, and the study (M7; M4F with ERRANT_FIRMWARE_STUDY_M4F=1), equal to the host bit for bit; memory, work
 firmware:
 	.ci/firmware.sh
 

@@ -1,0 +1,306 @@
+#!/usr/bin/env bash
+# The core on a microcontroller (issue 6). Builds two images of tests/firmware for
+# thumbv7em-none-eabihf, each for a Cortex-M4F (QEMU mps2-an386) and a Cortex-M7 with a
+# double-precision FPU (mps2-an500, `-C target-cpu=cortex-m7`):
+#   errant-firmware  one scenario through the core's whole pipeline (errant_core::run::run),
+#                    every sample streamed over semihosting, the summary JSON, the digest;
+#   errant-study     the paper's 36 runs (errant_core::study::run_study): a line a run with its
+#                    digest, and Table 2's statistics per slope.
+# runs them in QEMU under `-icount shift=0` and checks, exactly (byte for byte):
+#   - every line but the `meas` ones equals the host reference's (tests/firmware's host-digest:
+#     the same lines from the same code on x86_64): the sample lines, the json line, the digest;
+#   - the `digest` line equals the host CLI's `errant run --digest FILE`;
+#   - the json line equals the CLI's `errant run FILE` with the trajectory columns emptied, and
+#     the sample lines the rows of `errant run --csv FILE` (unless the CLI's buffer thinned them);
+#   - each study `run` line equals `run <vehicle> <slope> <angle_deg> <end> <digest>` from the
+#     same row of `errant study --csv`, and the table2 lines the host reference's;
+# and prints flash, static RAM, painted-stack peak, work (instructions per step and per run,
+# the real-time factor at 168 MHz), failing if any is over its budget below.
+#
+# What runs: the single-run image on both cores and the study on the Cortex-M7 (1.1e10
+# instructions, about 40 s in QEMU), every time: about 1.5 minutes warm, 2-3 cold, on 2 cores.
+# The study on the M4F (f64 in software: 3.3e11 instructions, about 8 minutes in QEMU) only
+# with ERRANT_FIRMWARE_STUDY_M4F=1.
+#
+# Usage: .ci/firmware.sh                   (`make firmware`; part of `make test`)
+#        ERRANT_SCENARIO=f.json .ci/firmware.sh    the single-run image embeds another scenario
+#        ERRANT_FIRMWARE_STUDY_M4F=1 .ci/firmware.sh   also the study on the M4F
+#        CPI=1.5 .ci/firmware.sh           cycles per instruction assumed for the real-time factor
+# Output kept in target/firmware-run/ (NAME.out: QEMU's, host.out, cli.*, NAME.report).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+crate=$root/tests/firmware
+target=thumbv7em-none-eabihf
+out=$root/target/firmware-run
+mkdir -p "$out"
+started=$(date +%s)
+
+# Budgets: a mid-range Cortex-M4F at 168 MHz (STM32F407 class: 1 MiB flash, 192 KiB SRAM;
+# 256 KiB stated for RAM as on the parts one size up).
+FLASH_BUDGET=$((1024 * 1024))
+STATIC_RAM_BUDGET=$((256 * 1024))
+STACK_BUDGET=$((64 * 1024))
+CLOCK_HZ=168000000
+# Cycles per instruction on the real core: most Thumb-2 integer instructions take 1 cycle, loads
+# 2, taken branches 2-4, and flash wait states at 168 MHz are mostly hidden by the prefetch/cache;
+# f64 on the M4F is integer code (soft-float), so 1.5 is a middle estimate (1.2-2 plausible).
+# The same CPI and clock are applied to the M7 build for comparison (a real M7 dual-issues, and
+# runs at 216-600 MHz).
+CPI=${CPI:-1.5}
+QEMU_TIMEOUT_S=${QEMU_TIMEOUT_S:-900}
+STUDY_M4F=${ERRANT_FIRMWARE_STUDY_M4F:-0}
+
+# The scenario: the file embedded by build.rs (ERRANT_SCENARIO), or `{}`, its default; the host
+# programs read the same file.
+if [ -n "${ERRANT_SCENARIO:-}" ]; then
+  scenario=$(realpath "$ERRANT_SCENARIO")
+  export ERRANT_SCENARIO=$scenario
+else
+  scenario=$out/scenario.json
+  printf '{}' >"$scenario"
+fi
+
+if ! command -v qemu-system-arm >/dev/null 2>&1; then
+  echo "firmware: installing qemu-system-arm" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq >&2
+  apt-get install -y -qq qemu-system-arm >&2
+fi
+
+echo "== firmware: lint (fmt, clippy)"
+cargo fmt --manifest-path "$crate/Cargo.toml" -- --check
+CARGO_TARGET_DIR=$root/target/firmware-host \
+  cargo clippy --quiet --release --manifest-path "$crate/Cargo.toml" -- -D warnings
+
+echo "== firmware: host reference (host-digest) and host CLI (errant)"
+CARGO_TARGET_DIR=$root/target/firmware-host \
+  cargo build --quiet --release --manifest-path "$crate/Cargo.toml" --bin host-digest
+cargo build --quiet --release -p errant-core --features cli --bin errant
+host=$root/target/firmware-host/release/host-digest
+cli=$root/target/release/errant
+"$host" "$scenario" >"$out/host.out" || {
+  echo "firmware: FAIL: the host reference failed:" >&2
+  grep -v "^s " "$out/host.out" >&2
+  exit 1
+}
+"$host" --study >"$out/host-study.out"
+"$cli" run --digest "$scenario" >"$out/cli.digest"
+"$cli" run "$scenario" >"$out/cli.json"
+"$cli" run --csv "$scenario" >"$out/cli.csv"
+"$cli" study --csv >"$out/cli-study.csv"
+echo "host: $(grep '^end ' "$out/host.out"); CLI: $(cat "$out/cli.digest")"
+
+# The CLI's lines in the image's form: the JSON with its trajectory columns emptied (the summary
+# is write_run with no samples), the CSV rows as `s` lines, the study rows as `run` lines.
+cli_json=$(<"$out/cli.json")
+head=${cli_json%%,\"trajectory\":*}
+tail=${cli_json#"$head"}
+printf 'json %s%s\n' "$head" "$(sed 's/\[[^]]*\]/[]/g' <<<"$tail")" >"$out/cli.summary"
+sed '1d; s/,/ /g; s/^/s /' "$out/cli.csv" >"$out/cli.samples"
+awk -F, 'NR > 1 { print "run", $1, $2, $3, $4, $NF }' "$out/cli-study.csv" >"$out/cli-study.runs"
+
+# build_images NAME [RUSTFLAGS]: builds both images into target/firmware-NAME; prints their dir.
+build_images() {
+  local name=$1 flags=${2:-}
+  echo "== firmware: $name: images for $target${flags:+ ($flags)}" >&2
+  (
+    export CARGO_TARGET_DIR=$root/target/firmware-$name
+    export CARGO_TARGET_DIR_CROSS=$root/target/firmware-$name-cross
+    eval "$(.ci/cross-env.sh "$target")"
+    [ -n "$flags" ] && export RUSTFLAGS=$flags
+    build_std=()
+    if [ "${ERRANT_BUILD_STD:-0}" = 1 ]; then
+      build_std=(-Zbuild-std=core)
+    elif [ -z "$flags" ]; then # rustup has the target: clippy can lint the images' own code too
+      cargo clippy --quiet --release --manifest-path "$crate/Cargo.toml" --target "$target" \
+        --bin errant-firmware --bin errant-study -- -D warnings >&2
+    fi
+    cargo build --quiet --release --manifest-path "$crate/Cargo.toml" --target "$target" \
+      "${build_std[@]}" --bin errant-firmware --bin errant-study >&2
+    echo "$CARGO_TARGET_DIR/$target/release"
+  )
+}
+
+# qemu NAME CPU MACHINE ELF TIMEOUT: runs ELF into $out/NAME.out; sets $wall (s) and $rc.
+qemu() {
+  local name=$1 cpu=$2 machine=$3 elf=$4 limit=$5 t0 t1
+  echo "== firmware: $name: QEMU $machine ($cpu), -icount shift=0"
+  rc=0
+  t0=$(date +%s.%N)
+  timeout "$limit" qemu-system-arm -cpu "$cpu" -machine "$machine" -nographic \
+    -semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off \
+    -kernel "$elf" </dev/null >"$out/$name.out" || rc=$?
+  t1=$(date +%s.%N)
+  wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
+  if [ "$rc" != 0 ]; then
+    grep -v '^s ' "$out/$name.out" | cut -c1-300 >&2 || true
+    echo "firmware: FAIL: $name: QEMU exited with $rc (124: timeout after $limit s)" >&2
+  fi
+}
+
+# same NAME WHAT A B: passes if files A and B are equal, else shows the first differences.
+same() {
+  if cmp -s "$3" "$4"; then
+    echo "firmware: $1: $2: equal ($(wc -l <"$3") lines)"
+  else
+    echo "firmware: FAIL: $1: $2 differ:" >&2
+    diff "$3" "$4" | head -10 | cut -c1-300 >&2
+    return 1
+  fi
+}
+
+# sizes ELF: prints "flash static_ram" (readelf reads any ELF; no cross binutils needed).
+sizes() {
+  local sec hex
+  local -A size=()
+  while read -r sec _ _ _ hex _; do
+    size[$sec]=$((${size[$sec]:-0} + 16#$hex))
+  done < <(readelf -SW "$1" | sed -n 's/^ *\[ *[0-9]*\] //p')
+  echo "$((${size[.vector_table]:-0} + ${size[.text]:-0} + ${size[.rodata]:-0} + ${size[.data]:-0})) \
+$((${size[.data]:-0} + ${size[.bss]:-0} + ${size[.uninit]:-0}))"
+}
+
+# The awk functions both reports share: budgets and the calibration.
+AWK_COMMON='
+function kib(b) { return sprintf("%.1f KiB", b / 1024) }
+$1 == "meas" && $2 == "calib" { ci = $4; ct = $6 }
+$1 == "meas" && $2 == "stack_peak_bytes" { stack = $3 }
+function memory() {
+  printf "flash (.vector_table+.text+.rodata+.data): %d B = %s (budget %s)\n", flash, kib(flash), kib(fb)
+  printf "static RAM (.data+.bss+.uninit): %d B (budget %s)\n", ram, kib(rb)
+  printf "peak stack (painted): %d B = %s (budget %s)\n", stack, kib(stack), kib(sb)
+  printf "instructions per timer tick (calibration): %.4f\n", ci / ct
+}
+function budgets(   bad) {
+  bad = 0
+  if (ci / ct < 39.9 || ci / ct > 40.1) { print "firmware: FAIL: calibration is not 40 instructions per tick (is -icount shift=0 on?)"; bad = 1 }
+  if (flash > fb) { print "firmware: FAIL: flash over budget"; bad = 1 }
+  if (ram > rb) { print "firmware: FAIL: static RAM over budget"; bad = 1 }
+  if (stack > sb) { print "firmware: FAIL: stack over budget"; bad = 1 }
+  if (stack + ram > rb) { print "firmware: FAIL: stack and static RAM over the RAM budget"; bad = 1 }
+  return bad
+}'
+
+# check_run NAME CPU MACHINE ELF: the single-run image: runs, compares, measures.
+check_run() {
+  local name=$1 fail=0 flash static_ram
+  qemu "$@" "$QEMU_TIMEOUT_S"
+  [ "$rc" = 0 ] || return 1
+  grep -v '^s ' "$out/$name.out" | cut -c1-300
+  echo "($(grep -c '^s ' "$out/$name.out" || true) sample lines in $out/$name.out)"
+
+  grep -v '^meas ' "$out/$name.out" >"$out/$name.lines"
+  grep '^s ' "$out/$name.out" >"$out/$name.samples" || true
+  grep '^json ' "$out/$name.out" >"$out/$name.summary" || true
+  grep '^digest ' "$out/$name.out" >"$out/$name.digest" || true
+  same "$name" "every line against the host reference" "$out/host.out" "$out/$name.lines" || fail=1
+  same "$name" "digest against \`errant run --digest\`" "$out/cli.digest" "$out/$name.digest" ||
+    fail=1
+  same "$name" "json against \`errant run\` (trajectory emptied)" "$out/cli.summary" \
+    "$out/$name.summary" || fail=1
+  if [ "$(wc -l <"$out/cli.samples")" = "$(wc -l <"$out/$name.samples")" ]; then
+    same "$name" "sample lines against \`errant run --csv\`" "$out/cli.samples" \
+      "$out/$name.samples" || fail=1
+  else
+    echo "firmware: $name: \`errant run --csv\` kept $(wc -l <"$out/cli.samples") of the" \
+      "$(wc -l <"$out/$name.samples") samples (its buffer thinned them): compared with the" \
+      "host reference only"
+  fi
+
+  read -r flash static_ram < <(sizes "$4")
+  awk -v flash="$flash" -v ram="$static_ram" -v clock="$CLOCK_HZ" -v cpi="$CPI" -v wall="$wall" \
+    -v fb="$FLASH_BUDGET" -v rb="$STATIC_RAM_BUDGET" -v sb="$STACK_BUDGET" -v name="$name" \
+    "$AWK_COMMON"'
+  $1 == "meas" && $2 == "summary_bytes" { sum_n = $3; sum_cap = $5 }
+  $1 == "meas" && $2 == "run_ticks" { rt = $3; rw = $5; steps = $7; sim = $9 }
+  $1 == "meas" && $2 == "quiet_run_ticks" { qt = $3; qw = $5; qsame = $7 }
+  $1 == "meas" && $2 == "step_ticks" { st = $3; sw = $5; sn = $7 }
+  $1 == "meas" && $2 == "op_ticks" { on = $4; ob = $6; for (i = 7; i < NF; i += 2) { op[$i] = $(i + 1); ord[++nop] = $i } }
+  # The worst case of the summary line shape: every number at ryu`s longest (24 characters),
+  # every null a number, and 64 bytes for the names and booleans (end, regime, rule, point...).
+  $1 == "json" {
+    s = substr($0, 6); bound = length(s) + 64; gsub(/"[^"]*"/, "\"\"", s)
+    bound += 20 * gsub(/null/, "", s)
+    while (match(s, /-?[0-9][0-9.eE+-]*/)) { bound += 24 - RLENGTH; s = substr(s, RSTART + RLENGTH) }
+  }
+  END {
+    if (!ct || !rt || !qt || !st || stack == "" || !sum_cap) { print "firmware: FAIL: " name ": measurements missing"; exit 1 }
+    ipt = ci / ct
+    run_i = rt * ipt; quiet_i = qt * ipt; step_i = st * ipt / sn
+    run_s = run_i * cpi / clock
+    memory()
+    printf "summary JSON: %d B in a %d B buffer; worst case of its shape %d B (%.0f %% margin left)\n", sum_n, sum_cap, bound, 100 * (sum_cap - bound) / sum_cap
+    printf "instructions per run (streaming): %.0f; without output: %.0f\n", run_i, quiet_i
+    printf "instructions per step: %.0f in the run (%d steps, stop checks, impact and samples included); %.0f integrator alone (%d steps)\n", run_i / steps, steps, step_i, sn
+    printf "simulated %.4f s; at %d MHz, CPI %.2f: %.2f s on the part, real-time factor %.4f (simulated s per s; 1/RTF = %.2f)\n", sim, clock / 1e6, cpi, run_s, sim / run_s, run_s / sim
+    printf "one 1 ms step at %d MHz, CPI %.2f: %.3f ms\n", clock / 1e6, cpi, step_i * cpi / clock * 1e3
+    printf "instructions per operation (opaque operands, loop overhead removed):"
+    for (k = 1; k <= nop; k++) printf " %s %.1f", ord[k], (op[ord[k]] - ob) * ipt / on
+    printf "\nQEMU wall time: %s s (both runs and the figures)\n", wall
+    bad = budgets()
+    if (bound > sum_cap) { print "firmware: FAIL: the summary buffer is under the worst case of its shape"; bad = 1 }
+    if (rw != "false" || qw != "false" || sw != "false") { print "firmware: FAIL: the timer wrapped in an interval"; bad = 1 }
+    if (qsame != "true") { print "firmware: FAIL: the quiet run gave another result"; bad = 1 }
+    exit bad
+  }' "$out/$name.out" | tee "$out/$name.report" || fail=1
+  return "$fail"
+}
+
+# check_study NAME CPU MACHINE ELF: the study image: runs, compares, measures.
+check_study() {
+  local name=$1 fail=0 flash static_ram limit=$QEMU_TIMEOUT_S
+  [ "$2" = cortex-m4 ] && limit=$((QEMU_TIMEOUT_S * 4))
+  qemu "$@" "$limit"
+  [ "$rc" = 0 ] || return 1
+  grep -v '^meas study_run ' "$out/$name.out" | cut -c1-300
+  grep -v '^meas ' "$out/$name.out" >"$out/$name.lines"
+  grep '^run ' "$out/$name.out" >"$out/$name.runs" || true
+  same "$name" "every line against the host reference" "$out/host-study.out" "$out/$name.lines" ||
+    fail=1
+  same "$name" "run lines (vehicle slope angle end digest) against \`errant study --csv\`" \
+    "$out/cli-study.runs" "$out/$name.runs" || fail=1
+
+  read -r flash static_ram < <(sizes "$4")
+  awk -v flash="$flash" -v ram="$static_ram" -v clock="$CLOCK_HZ" -v cpi="$CPI" -v wall="$wall" \
+    -v fb="$FLASH_BUDGET" -v rb="$STATIC_RAM_BUDGET" -v sb="$STACK_BUDGET" -v name="$name" \
+    "$AWK_COMMON"'
+  $1 == "meas" && $2 == "study_run" { n++; if ($5 > mx) mx = $5; if (!mn || $5 < mn) mn = $5; if ($7 != "false") rw = 1 }
+  $1 == "meas" && $2 == "study_ticks" { tt = $3; runs = $5; tw = $7; steps = $9; sim = $11 }
+  END {
+    if (!ct || !tt || stack == "" || n != 36 || runs != 36) { print "firmware: FAIL: " name ": measurements missing"; exit 1 }
+    ipt = ci / ct
+    tot_i = tt * ipt; run_s = tot_i * cpi / clock
+    memory()
+    printf "instructions for the 36 runs: %.4g (timed run by run: %.4g to %.4g a run, mean %.4g); per step %.0f (%d steps)\n", tot_i, mn * ipt, mx * ipt, tot_i / 36, tot_i / steps, steps
+    printf "simulated %.2f s in all; at %d MHz, CPI %.2f: %.1f s on the part, real-time factor %.4f\n", sim, clock / 1e6, cpi, run_s, sim / run_s
+    printf "QEMU wall time: %s s\n", wall
+    bad = budgets()
+    if (tw != "false" || rw) { print "firmware: FAIL: the timer wrapped in a run"; bad = 1 }
+    exit bad
+  }' "$out/$name.out" | tee "$out/$name.report" || fail=1
+  return "$fail"
+}
+
+m4f=$(build_images m4f)
+m7=$(build_images m7 "-C target-cpu=cortex-m7")
+fail=0
+check_run m4f cortex-m4 mps2-an386 "$m4f/errant-firmware" || fail=1
+check_run m7 cortex-m7 mps2-an500 "$m7/errant-firmware" || fail=1
+check_study m7-study cortex-m7 mps2-an500 "$m7/errant-study" || fail=1
+if [ "$STUDY_M4F" = 1 ]; then
+  check_study m4f-study cortex-m4 mps2-an386 "$m4f/errant-study" || fail=1
+else
+  echo "== firmware: m4f-study: skipped (about 8 minutes in QEMU; ERRANT_FIRMWARE_STUDY_M4F=1 runs it)"
+fi
+
+# M4F against M7: the work of one run.
+awk '$1 == "meas" && $2 == "run_ticks" { t[FILENAME] = $3 } END {
+  for (f in t) if (f ~ /m4f.out$/) a = t[f]; else b = t[f]
+  if (a && b) printf "firmware: instructions per run, M4F / M7: %.1f\n", a / b
+}' "$out/m4f.out" "$out/m7.out"
+echo "firmware: $(($(date +%s) - started)) s in all"
+if [ "$fail" != 0 ]; then
+  exit 1
+fi
+echo "firmware: ok (reports in $out/*.report)"

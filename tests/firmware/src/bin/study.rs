@@ -1,0 +1,72 @@
+//! The study image (QEMU `mps2-an500`, Cortex-M7, built with `-C target-cpu=cortex-m7`; or
+//! `mps2-an386`, Cortex-M4F, about 8 minutes in QEMU): the paper's 36 runs by
+//! [`errant_firmware::study`] over semihosting, each run timed on its own (on the M4F the longest
+//! run takes 11 % of the 32-bit timer's 2^32 ticks, the 36 together 1.9 times them), then
+//! `debug::exit` with the status.
+//!
+//! Measurements (read by .ci/firmware.sh; timing and stack as in `errant_firmware::device`):
+//! - `meas study_run K ticks T wrapped W steps N sim_time_s S` after each `run` line;
+//! - `meas study_ticks T runs 36 wrapped W steps N sim_time_s S`: the sums (64-bit);
+//! - `meas stack_peak_bytes N of M`, `meas calib instructions I ticks T`.
+#![cfg_attr(target_os = "none", no_std, no_main)]
+
+#[cfg(not(target_os = "none"))]
+fn main() {
+    eprintln!("errant-study: build it for thumbv7em-none-eabihf (see .ci/firmware.sh)");
+    std::process::exit(2);
+}
+
+#[cfg(target_os = "none")]
+mod image {
+    use core::fmt::Write;
+
+    use cortex_m_rt::{entry, exception, ExceptionFrame};
+    use errant_firmware as fw;
+    use fw::device::{self, Out, Stopwatch};
+
+    #[entry]
+    fn main() -> ! {
+        let mut out = Out::new();
+        let mut total_ticks = 0u64;
+        let mut total_steps = 0u64;
+        let mut total_sim_s = 0.0f64;
+        let mut any_wrapped = false;
+        let mut runs = 0u32;
+
+        let mut sw = Stopwatch::start();
+        let result = fw::study(&mut out, |out, k, r| {
+            let lap = sw.lap();
+            total_ticks += u64::from(lap.ticks);
+            total_steps += u64::from(r.steps);
+            total_sim_s += r.end_time_s;
+            any_wrapped |= lap.wrapped;
+            runs += 1;
+            let _ = writeln!(
+                out,
+                "meas study_run {} ticks {} wrapped {} steps {} sim_time_s {}",
+                k, lap.ticks, lap.wrapped, r.steps, r.end_time_s
+            );
+            // The next run's interval starts here (the line above is outside it).
+            sw = Stopwatch::start();
+        });
+        let _ = writeln!(
+            out,
+            "meas study_ticks {} runs {} wrapped {} steps {} sim_time_s {}",
+            total_ticks, runs, any_wrapped, total_steps, total_sim_s
+        );
+        device::report_stack(&mut out);
+        device::calibrate(&mut out);
+        drop(out);
+        device::exit(result.is_ok())
+    }
+
+    #[exception]
+    unsafe fn HardFault(ef: &ExceptionFrame) -> ! {
+        device::fatal(format_args!("hardfault pc {:#010x}", ef.pc()))
+    }
+
+    #[panic_handler]
+    fn panic(info: &core::panic::PanicInfo) -> ! {
+        device::fatal(format_args!("panic {info}"))
+    }
+}
