@@ -96,6 +96,18 @@ pub fn run(scenario_json: &str) -> Result<JsValue, JsValue> {
     Ok(result)
 }
 
+/// The paper's 36-run study in one call, as `cargo errant study --json` prints it:
+/// `{version, runs: [{vehicle, slope, angle_deg, end, verdict, impacts, metrics, impact,
+/// digest}], by_slope: [{slope, n, redirected, mean_/std_/min_/max_max_lateral_displacement_m,
+/// ..._max_distance_from_barrier_m}]}`, with the contact points `contactPoints` (`"wheels"`,
+/// `"first_wheel"`, `"body"`, or `""` for the default). No trajectories: the page runs the 36
+/// cases through [`run`] on its workers to draw them, and checks its Table 2 against this.
+#[wasm_bindgen(js_name = studySummary)]
+pub fn study_summary(contact_points: &str) -> Result<JsValue, JsValue> {
+    let json = native::study_json(contact_points).map_err(|e| js_error(&e))?;
+    parse_json(&json)
+}
+
 /// The median of a scenario (JSON text), for drawing: `{breaks_y_m: [entry edge, entry toe,
 /// far toe, far edge], barrier_y_m (or null), rounding_m, profile: Float64Array [y0, z0, y1, z1,
 /// ...]}`, the ground's height from the core's terrain. Throws as [`run`] does.

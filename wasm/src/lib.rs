@@ -29,6 +29,7 @@
 //!                            trajectory_stride: 9, samples: n}
 //! median(scenarioJson)   -> {breaks_y_m, barrier_y_m, rounding_m, profile: Float64Array}
 //! paperTables()          -> {slopes, angles_deg, ..., table1: [...], table2: {mean_m, std_m}}
+//! studySummary(points)   -> {version, runs: [...], by_slope: [...]}   as `errant study --json`
 //! ```
 //!
 //! `run` takes the scenario as JSON text, exactly what `cargo errant run` reads; its result

@@ -110,3 +110,14 @@ test("the paper's 36 cases, timed under node", () => {
   assert.equal(n, 36);
   console.log(`# 36 runs under node (wasm, one thread): ${ms.toFixed(0)} ms`);
 });
+
+test('studySummary() equals `errant study --json`, for each choice of contact points', () => {
+  for (const points of ['wheels', 'first_wheel', 'body']) {
+    const ours = errant.studySummary(points);
+    const { json: theirs, status } = host(['study', '--json', '--contact-points', points]);
+    assert.equal(status, 0);
+    assert.equal(ours.runs.length, 36);
+    assert.deepEqual(ours, theirs, points);
+  }
+  assert.throws(() => errant.studySummary('bumper'), (e) => e.field === 'post.contact_points');
+});

@@ -653,3 +653,65 @@ impl SlopeStatsJson {
         }
     }
 }
+
+/// A cursor over a caller's buffer: appends bytes or serialized values, [`Error::BufferFull`]
+/// when they do not fit.
+struct Cursor<'b> {
+    buf: &'b mut [u8],
+    at: usize,
+}
+
+impl Cursor<'_> {
+    fn put(&mut self, bytes: &[u8]) -> Result<(), Error> {
+        let end = self.at + bytes.len();
+        if end > self.buf.len() {
+            return Err(Error::BufferFull { field: "study" });
+        }
+        self.buf[self.at..end].copy_from_slice(bytes);
+        self.at = end;
+        Ok(())
+    }
+
+    fn value<T: Serialize>(&mut self, v: &T) -> Result<(), Error> {
+        let n = to_slice(v, &mut self.buf[self.at..], "study")?;
+        self.at += n;
+        Ok(())
+    }
+}
+
+/// Runs the paper's study with the post-collision options `post` and writes it into `buf` as
+/// `{"version", "runs": [StudyRunJson, ...], "by_slope": [SlopeStatsJson, ...]}` (what
+/// `errant study --json` prints), each run written as it finishes: nothing but the buffer is
+/// needed. The bytes written, or [`Error::BufferFull`] (field `"study"`; about 60 KiB is
+/// enough), or the first run's error.
+pub fn write_study(post: crate::scenario::PostOptions, buf: &mut [u8]) -> Result<usize, Error> {
+    let mut w = Cursor { buf, at: 0 };
+    w.put(b"{\"version\":")?;
+    w.value(&VERSION)?;
+    w.put(b",\"runs\":[")?;
+    let mut failed: Option<Error> = None;
+    let mut first = true;
+    let summary = crate::study::run_study_with(post, |case, run| {
+        if failed.is_some() {
+            return;
+        }
+        let written = if first { Ok(()) } else { w.put(b",") }
+            .and_then(|_| w.value(&StudyRunJson::new(case, run)));
+        first = false;
+        if let Err(e) = written {
+            failed = Some(e);
+        }
+    })?;
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    w.put(b"],\"by_slope\":[")?;
+    for (k, s) in summary.by_slope.iter().enumerate() {
+        if k > 0 {
+            w.put(b",")?;
+        }
+        w.value(&SlopeStatsJson::new(s))?;
+    }
+    w.put(b"]}")?;
+    Ok(w.at)
+}

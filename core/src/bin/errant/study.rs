@@ -2,7 +2,7 @@
 
 use std::process::ExitCode;
 
-use errant_core::config::write::{self, SlopeStatsJson, StudyRunJson};
+use errant_core::config::write;
 use errant_core::paper;
 use errant_core::run::RunResult;
 use errant_core::scenario::{ContactPoints, PostOptions, Scenario};
@@ -54,6 +54,15 @@ pub fn study(args: &[String]) -> ExitCode {
             }
         }
     }
+    if format == Format::Json {
+        return match print_json(points) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("errant: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let (runs, summary) = match run_with(points) {
         Ok(s) => s,
         Err(e) => {
@@ -63,7 +72,7 @@ pub fn study(args: &[String]) -> ExitCode {
     };
     let printed = match format {
         Format::Tables => print_tables(points, &runs, &summary),
-        Format::Json => print_json(&runs, &summary),
+        Format::Json => Ok(()),
         Format::Csv => {
             print_csv(&runs);
             Ok(())
@@ -78,36 +87,27 @@ pub fn study(args: &[String]) -> ExitCode {
     }
 }
 
-fn json_of<T: serde::Serialize>(
-    value: &T,
-    what: &'static str,
-) -> Result<String, errant_core::Error> {
-    let mut buf = vec![0u8; 1 << 14];
-    let n = write::to_slice(value, &mut buf, what)?;
-    Ok(String::from_utf8_lossy(&buf[..n]).into_owned())
-}
-
-fn print_json(
-    runs: &[(StudyCase, RunResult)],
-    summary: &StudySummary,
-) -> Result<(), errant_core::Error> {
-    let mut out = format!("{{\"version\":\"{VERSION}\",\"runs\":[");
-    for (k, (case, result)) in runs.iter().enumerate() {
-        if k > 0 {
-            out.push(',');
+/// `errant study --json`: the core's writer ([`write::write_study`]), into a buffer grown until
+/// it fits.
+fn print_json(points: ContactPoints) -> Result<(), errant_core::Error> {
+    let post = PostOptions {
+        contact_points: points,
+        ..Scenario::DEFAULT_POST
+    };
+    let mut buf = vec![0u8; 1 << 16];
+    loop {
+        match write::write_study(post, &mut buf) {
+            Ok(n) => {
+                println!("{}", String::from_utf8_lossy(&buf[..n]));
+                return Ok(());
+            }
+            Err(errant_core::Error::BufferFull { .. }) if buf.len() < 1 << 24 => {
+                let grown = 2 * buf.len();
+                buf.resize(grown, 0);
+            }
+            Err(e) => return Err(e),
         }
-        out += &json_of(&StudyRunJson::new(case, result), "study run")?;
     }
-    out += "],\"by_slope\":[";
-    for (k, s) in summary.by_slope.iter().enumerate() {
-        if k > 0 {
-            out.push(',');
-        }
-        out += &json_of(&SlopeStatsJson::new(s), "study slope")?;
-    }
-    out += "]}";
-    println!("{out}");
-    Ok(())
 }
 
 fn opt(v: Option<f64>) -> String {
