@@ -3,7 +3,7 @@
 use glam::DVec2;
 use serde::de::MapAccess;
 
-use super::read::{object, value, JsonObject, ReadContext};
+use super::read::{flat_json_object, object, value, JsonObject, ReadContext};
 use super::{number_in, RawVehicle};
 use crate::error::Error;
 use crate::impact::{
@@ -30,25 +30,7 @@ pub struct RawBarrier {
     pub yaw_inertia_kgm2: Option<f64>,
 }
 
-impl<'de> JsonObject<'de> for RawBarrier {
-    const SCOPE: &'static str = "barrier";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "mass_kg" => self.mass_kg = value(map, ctx, "barrier.mass_kg")?,
-            "yaw_inertia_kgm2" => {
-                self.yaw_inertia_kgm2 = value(map, ctx, "barrier.yaw_inertia_kgm2")?
-            }
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(RawBarrier, "barrier", [mass_kg, yaw_inertia_kgm2]);
 
 /// One line of `errant impact` input.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

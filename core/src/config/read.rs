@@ -175,3 +175,45 @@ fn json_reason(e: &serde_json_core::de::Error) -> &'static str {
         _ => "malformed JSON",
     }
 }
+
+/// Implements [`JsonObject`] for a flat raw object whose JSON keys are its field names, each read
+/// with [`value`] at the path `<scope>.<key>`: `flat_json_object!(RawSolver, "solver", [dt_s,
+/// max_time_s]);`, or `flat_json_object!(RawControls<'de>, "controls", [steering]);` for an
+/// object that borrows from the input.
+macro_rules! flat_json_object {
+    ($name:ident < 'de >, $scope:literal, [$($field:ident),+ $(,)?]) => {
+        impl<'de> $crate::config::read::JsonObject<'de> for $name<'de> {
+            const SCOPE: &'static str = $scope;
+            flat_json_object!(@read $scope, [$($field),+]);
+        }
+    };
+    ($name:ident, $scope:literal, [$($field:ident),+ $(,)?]) => {
+        impl<'de> $crate::config::read::JsonObject<'de> for $name {
+            const SCOPE: &'static str = $scope;
+            flat_json_object!(@read $scope, [$($field),+]);
+        }
+    };
+    (@read $scope:literal, [$($field:ident),+]) => {
+        fn read_field<A: serde::de::MapAccess<'de>>(
+            &mut self,
+            key: &str,
+            map: &mut A,
+            ctx: &mut $crate::config::read::ReadContext,
+        ) -> Result<bool, A::Error> {
+            match key {
+                $(
+                    stringify!($field) => {
+                        self.$field = $crate::config::read::value(
+                            map,
+                            ctx,
+                            concat!($scope, ".", stringify!($field)),
+                        )?
+                    }
+                )+
+                _ => return Ok(false),
+            }
+            Ok(true)
+        }
+    };
+}
+pub(crate) use flat_json_object;

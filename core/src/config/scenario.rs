@@ -32,7 +32,7 @@
 
 use serde::de::MapAccess;
 
-use super::read::{object, value, JsonObject, ReadContext};
+use super::read::{flat_json_object, object, JsonObject, ReadContext};
 use super::RawVehicle;
 use crate::error::Error;
 use crate::scenario::{
@@ -57,29 +57,18 @@ pub struct RawMedian {
     pub barrier_offset_m: Option<f64>,
 }
 
-impl<'de> JsonObject<'de> for RawMedian {
-    const SCOPE: &'static str = "median";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "width_m" => self.width_m = value(map, ctx, "median.width_m")?,
-            "depth_m" => self.depth_m = value(map, ctx, "median.depth_m")?,
-            "slope" => self.slope = value(map, ctx, "median.slope")?,
-            "far_slope" => self.far_slope = value(map, ctx, "median.far_slope")?,
-            "barrier" => self.barrier = value(map, ctx, "median.barrier")?,
-            "barrier_offset_m" => {
-                self.barrier_offset_m = value(map, ctx, "median.barrier_offset_m")?
-            }
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(
+    RawMedian,
+    "median",
+    [
+        width_m,
+        depth_m,
+        slope,
+        far_slope,
+        barrier,
+        barrier_offset_m
+    ]
+);
 
 impl RawMedian {
     /// The median with every default filled in (unchecked: [`MedianParams::validate`] checks).
@@ -106,23 +95,7 @@ pub struct RawEncroachment {
     pub angle_deg: Option<f64>,
 }
 
-impl<'de> JsonObject<'de> for RawEncroachment {
-    const SCOPE: &'static str = "encroachment";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "speed_kmh" => self.speed_kmh = value(map, ctx, "encroachment.speed_kmh")?,
-            "angle_deg" => self.angle_deg = value(map, ctx, "encroachment.angle_deg")?,
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(RawEncroachment, "encroachment", [speed_kmh, angle_deg]);
 
 impl RawEncroachment {
     /// The encroachment with every default filled in (unchecked).
@@ -142,22 +115,7 @@ pub struct RawControls<'a> {
     pub steering: Option<&'a str>,
 }
 
-impl<'de> JsonObject<'de> for RawControls<'de> {
-    const SCOPE: &'static str = "controls";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "steering" => self.steering = value(map, ctx, "controls.steering")?,
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(RawControls<'de>, "controls", [steering]);
 
 impl RawControls<'_> {
     /// The controls; an unknown steering name is an [`Error::UnknownName`] on
@@ -187,27 +145,16 @@ pub struct RawImpactOptions {
     pub barrier_yaw_inertia_kgm2: Option<f64>,
 }
 
-impl<'de> JsonObject<'de> for RawImpactOptions {
-    const SCOPE: &'static str = "impact";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "impulse_ratio" => self.impulse_ratio = value(map, ctx, "impact.impulse_ratio")?,
-            "restitution" => self.restitution = value(map, ctx, "impact.restitution")?,
-            "barrier_mass_kg" => self.barrier_mass_kg = value(map, ctx, "impact.barrier_mass_kg")?,
-            "barrier_yaw_inertia_kgm2" => {
-                self.barrier_yaw_inertia_kgm2 = value(map, ctx, "impact.barrier_yaw_inertia_kgm2")?
-            }
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(
+    RawImpactOptions,
+    "impact",
+    [
+        impulse_ratio,
+        restitution,
+        barrier_mass_kg,
+        barrier_yaw_inertia_kgm2
+    ]
+);
 
 impl RawImpactOptions {
     /// The impact options with every default filled in (unchecked).
@@ -235,26 +182,7 @@ pub struct RawSolver {
     pub sample_interval_s: Option<f64>,
 }
 
-impl<'de> JsonObject<'de> for RawSolver {
-    const SCOPE: &'static str = "solver";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "dt_s" => self.dt_s = value(map, ctx, "solver.dt_s")?,
-            "max_time_s" => self.max_time_s = value(map, ctx, "solver.max_time_s")?,
-            "sample_interval_s" => {
-                self.sample_interval_s = value(map, ctx, "solver.sample_interval_s")?
-            }
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(RawSolver, "solver", [dt_s, max_time_s, sample_interval_s]);
 
 impl RawSolver {
     /// The solver settings with every default filled in (unchecked).
@@ -296,23 +224,7 @@ pub struct RawPost<'a> {
     pub solve_recontacts: Option<bool>,
 }
 
-impl<'de> JsonObject<'de> for RawPost<'de> {
-    const SCOPE: &'static str = "post";
-
-    fn read_field<A: MapAccess<'de>>(
-        &mut self,
-        key: &str,
-        map: &mut A,
-        ctx: &mut ReadContext,
-    ) -> Result<bool, A::Error> {
-        match key {
-            "contact_points" => self.contact_points = value(map, ctx, "post.contact_points")?,
-            "solve_recontacts" => self.solve_recontacts = value(map, ctx, "post.solve_recontacts")?,
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-}
+flat_json_object!(RawPost<'de>, "post", [contact_points, solve_recontacts]);
 
 impl RawPost<'_> {
     /// The options with every default filled in; an unknown contact-point name is an error.
