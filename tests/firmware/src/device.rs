@@ -209,6 +209,18 @@ pub fn report_op_costs<W: Write>(out: &mut W) {
     let _ = writeln!(out);
 }
 
+/// Both images' hard-fault handler: says where, and ends QEMU with failure.
+#[cortex_m_rt::exception]
+unsafe fn HardFault(ef: &cortex_m_rt::ExceptionFrame) -> ! {
+    fatal(format_args!("hardfault pc {:#010x}", ef.pc()))
+}
+
+/// Both images' panic handler (the core never panics; this is the last line of defence).
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo) -> ! {
+    fatal(format_args!("panic {info}"))
+}
+
 /// Prints `fatal <what>` and ends QEMU with failure (the images' HardFault and panic handlers).
 pub fn fatal(what: fmt::Arguments) -> ! {
     let mut out = Out::new();

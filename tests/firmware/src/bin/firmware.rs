@@ -23,7 +23,7 @@ mod image {
     use core::fmt::Write;
     use core::hint::black_box;
 
-    use cortex_m_rt::{entry, exception, ExceptionFrame};
+    use cortex_m_rt::entry;
     use errant_core::config::scenario::parse_scenario;
     use errant_firmware as fw;
     use fw::device::{self, Out, Stopwatch};
@@ -90,15 +90,5 @@ mod image {
         device::report_op_costs(&mut out);
         drop(out);
         device::exit(ok)
-    }
-
-    #[exception]
-    unsafe fn HardFault(ef: &ExceptionFrame) -> ! {
-        device::fatal(format_args!("hardfault pc {:#010x}", ef.pc()))
-    }
-
-    #[panic_handler]
-    fn panic(info: &core::panic::PanicInfo) -> ! {
-        device::fatal(format_args!("panic {info}"))
     }
 }

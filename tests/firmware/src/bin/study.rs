@@ -20,7 +20,7 @@ fn main() {
 mod image {
     use core::fmt::Write;
 
-    use cortex_m_rt::{entry, exception, ExceptionFrame};
+    use cortex_m_rt::entry;
     use errant_firmware as fw;
     use fw::device::{self, Out, Stopwatch};
 
@@ -58,15 +58,5 @@ mod image {
         device::calibrate(&mut out);
         drop(out);
         device::exit(result.is_ok())
-    }
-
-    #[exception]
-    unsafe fn HardFault(ef: &ExceptionFrame) -> ! {
-        device::fatal(format_args!("hardfault pc {:#010x}", ef.pc()))
-    }
-
-    #[panic_handler]
-    fn panic(info: &core::panic::PanicInfo) -> ! {
-        device::fatal(format_args!("panic {info}"))
     }
 }
