@@ -34,13 +34,6 @@ pub fn number_in(
 ) -> Result<f64, Error> {
     match value {
         None => Ok(default),
-        Some(v) if !v.is_finite() => Err(Error::NotFinite { field }),
-        Some(v) if v < min || v > max => Err(Error::OutOfRange {
-            field,
-            value: v,
-            min,
-            max,
-        }),
-        Some(v) => Ok(v),
+        Some(v) => crate::error::check_range(field, v, (min, max)).map(|()| v),
     }
 }

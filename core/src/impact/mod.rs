@@ -371,21 +371,7 @@ pub const IMPULSE_RATIO_RANGE: (f64, f64) = (0.0, 10.0);
 
 /// Checks an impulse ratio: finite and in [`IMPULSE_RATIO_RANGE`].
 pub fn check_impulse_ratio(mu: f64) -> Result<(), Error> {
-    if !mu.is_finite() {
-        return Err(Error::NotFinite {
-            field: "impulse_ratio",
-        });
-    }
-    let (min, max) = IMPULSE_RATIO_RANGE;
-    if mu < min || mu > max {
-        return Err(Error::OutOfRange {
-            field: "impulse_ratio",
-            value: mu,
-            min,
-            max,
-        });
-    }
-    Ok(())
+    crate::error::check_range("impulse_ratio", mu, IMPULSE_RATIO_RANGE)
 }
 
 /// The vehicle as the impact stage sees it (paper, assumption 5: the whole vehicle).

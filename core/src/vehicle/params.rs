@@ -120,18 +120,7 @@ macro_rules! vehicle_params {
 
 /// Checks one value against its table row.
 pub(crate) fn check_range(spec: &FieldSpec, value: f64) -> Result<(), Error> {
-    if !value.is_finite() {
-        return Err(Error::NotFinite { field: spec.path });
-    }
-    if value < spec.min || value > spec.max {
-        return Err(Error::OutOfRange {
-            field: spec.path,
-            value,
-            min: spec.min,
-            max: spec.max,
-        });
-    }
-    Ok(())
+    crate::error::check_range(spec.path, value, (spec.min, spec.max))
 }
 
 vehicle_params! {
