@@ -68,6 +68,7 @@ macro_rules! serialize_as_name {
 }
 
 pub mod config;
+pub mod controls;
 pub mod digest;
 pub mod error;
 pub mod impact;
@@ -80,6 +81,7 @@ pub mod redirection;
 pub mod run;
 pub mod scenario;
 pub mod study;
+pub mod surface;
 pub mod terrain;
 pub mod tyre;
 pub mod vehicle;

@@ -6,9 +6,11 @@
 
 use serde::Serialize;
 
+use crate::controls::{Brake, HandWheel};
 use crate::error::{check_range as check, Error};
 use crate::impact::{IMPULSE_RATIO_RANGE, PAPER_BARRIER_MASS_KG, PAPER_IMPULSE_RATIO};
 use crate::math;
+use crate::surface::Surfaces;
 use crate::terrain::MedianParams;
 use crate::vehicle::presets::{self, Preset};
 use crate::vehicle::VehicleParams;
@@ -48,6 +50,10 @@ pub enum Steering {
     Free,
     /// Held straight ahead: the steer angle stays 0 (for comparison).
     Held,
+    /// Driven: the driver's hands set the hand-wheel angle ([`Controls::hand_wheel`], 0 when
+    /// absent), and the road wheels follow it through the column's compliance, the steer angle
+    /// staying a state (`docs/model.md` section 9).
+    Driven,
 }
 
 impl Steering {
@@ -56,6 +62,7 @@ impl Steering {
         match self {
             Steering::Free => "free",
             Steering::Held => "held",
+            Steering::Driven => "driven",
         }
     }
 
@@ -64,12 +71,13 @@ impl Steering {
         match name {
             "free" => Some(Steering::Free),
             "held" => Some(Steering::Held),
+            "driven" => Some(Steering::Driven),
             _ => None,
         }
     }
 
     /// The accepted names, for errors.
-    pub const ACCEPTED: &'static str = "free, held";
+    pub const ACCEPTED: &'static str = "free, held, driven";
 }
 
 /// How the vehicle meets the barrier (`docs/model.md` sections 7 and 8).
@@ -116,11 +124,37 @@ pub struct PostOptions {
     pub contact: ContactModel,
 }
 
-/// The controls after the edge: all released (no throttle, no brake); the steering free or held.
+/// The controls after the edge (`docs/model.md` section 9): by default all released (no
+/// throttle, no brake, the steering free); or the driver's hand-wheel and brake histories, each
+/// a pure function of the time from the edge ([`crate::controls`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Controls {
-    /// The steering (default [`Steering::Free`]).
+    /// The steering (default [`Steering::Free`]; [`Steering::Driven`] when a hand-wheel history
+    /// is given).
     pub steering: Steering,
+    /// The hand-wheel angle history, with [`Steering::Driven`] only (default none).
+    pub hand_wheel: Option<HandWheel>,
+    /// The brake demand history (default none: no brake).
+    pub brake: Option<Brake>,
+}
+
+impl Controls {
+    /// Checks the histories; errors name the field (`controls.hand_wheel.rate_degps`).
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Some(h) = &self.hand_wheel {
+            if self.steering != Steering::Driven {
+                return Err(Error::Inconsistent {
+                    field: "controls.hand_wheel",
+                    reason: "a hand-wheel history needs controls.steering \"driven\"",
+                });
+            }
+            h.validate()?;
+        }
+        if let Some(b) = &self.brake {
+            b.validate()?;
+        }
+        Ok(())
+    }
 }
 
 /// The collision stage's options (used by the pipeline after barrier contact).
@@ -175,6 +209,9 @@ pub struct Scenario {
     pub vehicle: VehicleParams,
     /// The median's cross-section and barrier.
     pub median: MedianParams,
+    /// The median's surfaces (the shoulder and the turf; `median.shoulder_width_m`,
+    /// `median.shoulder`, `median.surface` in JSON).
+    pub surfaces: Surfaces,
     /// Speed and angle at the edge.
     pub encroachment: Encroachment,
     /// The controls after the edge.
@@ -196,6 +233,8 @@ impl Scenario {
     /// Default controls: steering let go.
     pub const DEFAULT_CONTROLS: Controls = Controls {
         steering: Steering::Free,
+        hand_wheel: None,
+        brake: None,
     };
     /// Default impact options: the paper's.
     pub const DEFAULT_IMPACT: ImpactOptions = ImpactOptions {
@@ -223,6 +262,7 @@ impl Scenario {
             preset,
             vehicle: preset.params,
             median: MedianParams::PAPER,
+            surfaces: Surfaces::DEFAULT,
             encroachment: Scenario::DEFAULT_ENCROACHMENT,
             controls: Scenario::DEFAULT_CONTROLS,
             impact: Scenario::DEFAULT_IMPACT,
@@ -254,6 +294,7 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), Error> {
         self.vehicle.validate()?;
         self.median.validate()?;
+        crate::terrain::Terrain::new(&self.median)?.with_surfaces(&self.surfaces)?;
         check(
             "encroachment.speed_kmh",
             self.encroachment.speed_kmh,
@@ -264,6 +305,7 @@ impl Scenario {
             self.encroachment.angle_deg,
             ANGLE_RANGE_DEG,
         )?;
+        self.controls.validate()?;
         check(
             "impact.impulse_ratio",
             self.impact.impulse_ratio,

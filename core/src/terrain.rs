@@ -99,6 +99,7 @@ use glam::DVec3;
 use crate::error::{check_range as check, Error};
 use crate::math;
 use crate::paper;
+use crate::surface::{Grip, Surfaces};
 
 /// Length over which each slope break is rounded, m (the default of [`Terrain::new`]).
 ///
@@ -187,7 +188,7 @@ impl MedianParams {
 
     /// Checks every field (see the module docs); `Ok` means [`Terrain::new`] accepts it.
     pub fn validate(&self) -> Result<(), Error> {
-        Geometry::of(self).map(|_| ())
+        Geometry::of(self, 0.0).map(|_| ())
     }
 }
 
@@ -205,6 +206,8 @@ pub struct Terrain {
     params: MedianParams,
     geometry: Geometry,
     rounding_m: f64,
+    surfaces: Surfaces,
+    uniform: bool,
 }
 
 /// The ground at one point.
@@ -230,8 +233,9 @@ struct Geometry {
 }
 
 impl Geometry {
-    /// Validates `p` and derives its geometry.
-    fn of(p: &MedianParams) -> Result<Geometry, Error> {
+    /// Validates `p` and derives its geometry, the slopes starting `shoulder_m` inside the
+    /// edges (0: at the edges).
+    fn of(p: &MedianParams, shoulder_m: f64) -> Result<Geometry, Error> {
         check("median.width_m", p.width_m, WIDTH_RANGE_M)?;
         check("median.depth_m", p.depth_m, DEPTH_RANGE_M)?;
         check("median.slope", p.slope, SLOPE_RANGE)?;
@@ -242,15 +246,21 @@ impl Geometry {
             });
         }
         let (w, d, n, nf) = (p.width_m, p.depth_m, p.slope, p.far_slope);
-        let bottom = w - (n + nf) * d;
+        let bottom = w - 2.0 * shoulder_m - (n + nf) * d;
         if bottom < -GEOMETRY_SLACK_M {
             return Err(Error::Inconsistent {
-                field: "median.depth_m",
+                field: if shoulder_m > 0.0 {
+                    "median.shoulder_width_m"
+                } else {
+                    "median.depth_m"
+                },
                 reason: "the two slopes do not fit in the width: the flat bottom \
-                         width_m - (slope + far_slope) * depth_m must not be negative",
+                         width_m - 2 shoulder_width_m - (slope + far_slope) * depth_m must not \
+                         be negative",
             });
         }
-        let half = 0.5 * w;
+        // The slopes' outer breaks (the hinges): the edges less the shoulder.
+        let half = 0.5 * w - shoulder_m;
         let mut entry_toe = half - n * d;
         let mut far_toe = -half + nf * d;
         let mut bottom_width_m = bottom.max(0.0);
@@ -295,13 +305,52 @@ impl Terrain {
     ///
     /// Errors: those of [`Terrain::new`], and `median.rounding_m` not finite or out of range.
     pub fn with_rounding(params: &MedianParams, rounding_m: f64) -> Result<Terrain, Error> {
-        let geometry = Geometry::of(params)?;
+        let geometry = Geometry::of(params, 0.0)?;
         check("median.rounding_m", rounding_m, ROUNDING_RANGE_M)?;
         Ok(Terrain {
             params: *params,
             geometry,
             rounding_m,
+            surfaces: Surfaces::DEFAULT,
+            uniform: true,
         })
+    }
+
+    /// The same ground with the surfaces `surfaces` (`crate::surface`): a paved shoulder of
+    /// `shoulder_width_m` inside each edge (flat; the slopes start at its inner border), its
+    /// surface, and the median's. The edges stay at +-W/2; the slope breaks move inwards.
+    ///
+    /// Errors: `median.shoulder_width_m` out of range, or too wide for the slopes to fit
+    /// ([`Error::Inconsistent`]); a barrier off the (narrower) bottom.
+    pub fn with_surfaces(&self, surfaces: &Surfaces) -> Result<Terrain, Error> {
+        surfaces.validate()?;
+        let geometry = Geometry::of(&self.params, surfaces.shoulder_width_m)?;
+        Ok(Terrain {
+            params: self.params,
+            geometry,
+            rounding_m: self.rounding_m,
+            surfaces: *surfaces,
+            uniform: surfaces.is_uniform(),
+        })
+    }
+
+    /// The surfaces.
+    pub fn surfaces(&self) -> &Surfaces {
+        &self.surfaces
+    }
+
+    /// Whether every point has the road's grip ([`Terrain::grip_at`] is then [`Grip::ROAD`]).
+    pub fn is_uniform(&self) -> bool {
+        self.uniform
+    }
+
+    /// What a tyre whose contact point is at lateral position `y_m` sees of the surface.
+    pub fn grip_at(&self, y_m: f64) -> Grip {
+        if self.uniform {
+            Grip::ROAD
+        } else {
+            self.surfaces.grip_at(y_m, 0.5 * self.params.width_m)
+        }
     }
 
     /// The parameters it was built from.
@@ -319,9 +368,10 @@ impl Terrain {
         self.geometry.bottom_width_m
     }
 
-    /// The entry edge, y = +W/2, m.
+    /// The entry edge, y = +W/2, m (the road's edge; the slope starts a shoulder's width
+    /// inside it).
     pub fn entry_edge_y_m(&self) -> f64 {
-        self.geometry.breaks_up_y_m[3]
+        0.5 * self.params.width_m
     }
 
     /// The entry slope's toe, y = W/2 - N D, m.
@@ -336,7 +386,7 @@ impl Terrain {
 
     /// The far edge, y = -W/2, m.
     pub fn far_edge_y_m(&self) -> f64 {
-        self.geometry.breaks_up_y_m[0]
+        -0.5 * self.params.width_m
     }
 
     /// The barrier face's y, m, if there is a barrier.
@@ -371,7 +421,7 @@ impl Terrain {
     /// The sharp profile's height at y, m.
     fn sharp_height_m(&self, y_m: f64) -> f64 {
         let p = &self.params;
-        let half = 0.5 * p.width_m;
+        let half = self.geometry.breaks_up_y_m[3];
         let entry_line = (y_m - half) / p.slope;
         let far_line = -(y_m + half) / p.far_slope;
         // max/min, not clamp (whose bounds are not constants here): no panic path.

@@ -155,6 +155,31 @@ impl TyreParams {
             .max(MIN_FRICTION)
     }
 
+    /// The longitudinal slip |kappa*| at which Fx peaks (pure slip, at load `fz_n`): the root of
+    /// C atan(z - E (z - atan z)) = pi/2 in z = B kappa, by 60 bisections in [0, 50] (the left
+    /// side grows with z for E < 1). A shape C <= 1 has no peak (the force rises towards its
+    /// limit): 1 then.
+    pub fn longitudinal_peak_slip(&self, fz_n: f64) -> f64 {
+        let c = self.longitudinal_shape;
+        let e = self.longitudinal_curvature;
+        let d = self.longitudinal_friction_at(fz_n) * fz_n;
+        let b = self.longitudinal_stiffness_n(fz_n) / (c * d);
+        if b.is_nan() || b <= 0.0 || c <= 1.0 {
+            return 1.0;
+        }
+        let target = math::tan(core::f64::consts::FRAC_PI_2 / c);
+        let (mut lo, mut hi) = (0.0f64, 50.0f64);
+        for _ in 0..60 {
+            let z = 0.5 * (lo + hi);
+            if z - e * (z - math::atan(z)) < target {
+                lo = z;
+            } else {
+                hi = z;
+            }
+        }
+        (0.5 * (lo + hi) / b).min(1.0)
+    }
+
     fn dfz(&self, fz_n: f64) -> f64 {
         ((fz_n - self.nominal_load_n) / self.nominal_load_n).clamp(-1.0, 3.0)
     }
@@ -195,18 +220,26 @@ fn weight(b: f64, c: f64, x: f64) -> f64 {
 
 /// The tyre's forces at normal load `fz_n` (N, zero or negative: no contact) and slips `slip`.
 pub fn forces(p: &TyreParams, fz_n: f64, slip: Slip) -> TyreForces {
+    forces_on(p, fz_n, slip, 1.0)
+}
+
+/// [`forces`] on a surface that scales the tyre's peak friction by `friction_scale`
+/// (`crate::surface`): D_y and D_x are scaled, the slip stiffnesses K_ya and K_x are not (so B
+/// grows as D shrinks: the tyre is as stiff at small slip, and saturates sooner). A scale of 1
+/// gives [`forces`] to the bit.
+pub fn forces_on(p: &TyreParams, fz_n: f64, slip: Slip, friction_scale: f64) -> TyreForces {
     if fz_n.is_nan() || fz_n <= 0.0 {
         return TyreForces::default();
     }
     let kappa = slip.longitudinal;
     let alpha = slip.angle_rad;
 
-    let dy = p.lateral_friction_at(fz_n) * fz_n;
+    let dy = p.lateral_friction_at(fz_n) * friction_scale * fz_n;
     let cy = p.lateral_shape;
     let by = p.cornering_stiffness_n_per_rad(fz_n) / (cy * dy);
     let fy0 = -magic_formula(by, cy, dy, p.lateral_curvature, alpha);
 
-    let dx = p.longitudinal_friction_at(fz_n) * fz_n;
+    let dx = p.longitudinal_friction_at(fz_n) * friction_scale * fz_n;
     let cx = p.longitudinal_shape;
     let bx = p.longitudinal_stiffness_n(fz_n) / (cx * dx);
     let fx0 = magic_formula(bx, cx, dx, p.longitudinal_curvature, kappa);

@@ -5,9 +5,15 @@
 //! {
 //!   "vehicle":      {"preset": "c_class_hatchback", <any parameter>: value, ...},
 //!   "median":       {"width_m": 22.86, "depth_m": 1.905, "slope": 6, "far_slope": <slope>,
-//!                    "barrier": true, "barrier_offset_m": 0},
+//!                    "barrier": true, "barrier_offset_m": 0,
+//!                    "shoulder_width_m": 0, "shoulder": "paved_dry", "surface": "road"},
 //!   "encroachment": {"speed_kmh": 60, "angle_deg": 10},
-//!   "controls":     {"steering": "free" | "held"},
+//!   "controls":     {"steering": "free" | "held" | "driven",
+//!                    "hand_wheel": <absent: none> | {"manoeuvre": "points", "times_s": [...],
+//!                        "angles_deg": [...]} | {"manoeuvre": "steer_back" | "over_correction",
+//!                        "angle_deg": A, "rate_degps": r, "delay_s": 0, "hold_s": h},
+//!                    "brake": <absent: none> | {"demand": 0..1, "delay_s": 0, "rise_s": 0.2,
+//!                        "abs": false} | {"times_s": [...], "demands": [...], "abs": false}},
 //!   "impact":       {"impulse_ratio": 0.3, "restitution": <absent: Eq. 19>,
 //!                    "barrier_mass_kg": 1e7, "barrier_yaw_inertia_kgm2": 1e7},
 //!   "post":         {"contact": "full" | "paper"},
@@ -33,15 +39,18 @@
 
 use super::read::json_object;
 use super::RawVehicle;
+use crate::controls::{Brake, HandWheel, Manoeuvre, Points};
 use crate::error::Error;
 use crate::scenario::{
     ContactModel, Controls, Encroachment, ImpactOptions, PostOptions, Scenario, Solver, Steering,
 };
+use crate::surface::{Surface, Surfaces};
 use crate::terrain::MedianParams;
 
-/// `{"width_m"?, "depth_m"?, "slope"?, "far_slope"?, "barrier"?, "barrier_offset_m"?}`.
+/// `{"width_m"?, "depth_m"?, "slope"?, "far_slope"?, "barrier"?, "barrier_offset_m"?,
+/// "shoulder_width_m"?, "shoulder"?, "surface"?}`.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct RawMedian {
+pub struct RawMedian<'a> {
     /// Width between the edges, m; absent: 22.86.
     pub width_m: Option<f64>,
     /// Depth of the bottom below the edges, m; absent: 1.905.
@@ -54,15 +63,48 @@ pub struct RawMedian {
     pub barrier: Option<bool>,
     /// The barrier face's y, m; absent: 0 (the centreline).
     pub barrier_offset_m: Option<f64>,
+    /// Width of the paved shoulder inside each edge, m; absent: 0.
+    pub shoulder_width_m: Option<f64>,
+    /// The shoulder's surface name; absent: `paved_dry`.
+    pub shoulder: Option<&'a str>,
+    /// The slopes' and bottom's surface name; absent: `road` (one friction everywhere).
+    pub surface: Option<&'a str>,
 }
 
 json_object!(
-    RawMedian,
+    RawMedian<'de>,
     "median",
-    values [width_m, depth_m, slope, far_slope, barrier, barrier_offset_m],
+    values [
+        width_m,
+        depth_m,
+        slope,
+        far_slope,
+        barrier,
+        barrier_offset_m,
+        shoulder_width_m,
+        shoulder,
+        surface,
+    ],
 );
 
-impl RawMedian {
+impl RawMedian<'_> {
+    /// The surfaces with every default filled in; an unknown name is an error.
+    pub fn to_surfaces(&self) -> Result<Surfaces, Error> {
+        let d = Surfaces::DEFAULT;
+        let named = |name: Option<&str>, field: &'static str, default: Surface| match name {
+            None => Ok(default),
+            Some(n) => Surface::from_name(n).ok_or(Error::UnknownName {
+                field,
+                accepted: Surface::ACCEPTED,
+            }),
+        };
+        Ok(Surfaces {
+            shoulder_width_m: self.shoulder_width_m.unwrap_or(d.shoulder_width_m),
+            shoulder: named(self.shoulder, "median.shoulder", d.shoulder)?,
+            median: named(self.surface, "median.surface", d.median)?,
+        })
+    }
+
     /// The median with every default filled in (unchecked: [`MedianParams::validate`] checks).
     pub fn to_params(&self) -> MedianParams {
         let d = MedianParams::PAPER;
@@ -100,27 +142,204 @@ impl RawEncroachment {
     }
 }
 
-/// `{"steering"?}`: `"free"` (the default) or `"held"`.
+/// `{"steering"?, "hand_wheel"?, "brake"?}`: the steering `"free"` (the default), `"held"` or
+/// `"driven"` (the default when a hand-wheel history is given).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RawControls<'a> {
-    /// The steering's name; absent: `"free"`.
+    /// The steering's name; absent: `"free"`, or `"driven"` with a hand-wheel history.
     pub steering: Option<&'a str>,
+    /// The hand-wheel history.
+    pub hand_wheel: Option<RawHandWheel<'a>>,
+    /// The brake history.
+    pub brake: Option<RawBrake>,
 }
 
-json_object!(RawControls<'de>, "controls", values[steering]);
+json_object!(RawControls<'de>, "controls", values [steering], objects [hand_wheel, brake]);
+
+/// `{"manoeuvre"?, "angle_deg"?, "rate_degps"?, "delay_s"?, "hold_s"?, "times_s"?,
+/// "angles_deg"?}` (`crate::controls`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RawHandWheel<'a> {
+    /// `points` (absent), `steer_back` or `over_correction`.
+    pub manoeuvre: Option<&'a str>,
+    /// A manoeuvre's angle, deg (+ left, towards the road); required by one.
+    pub angle_deg: Option<f64>,
+    /// A manoeuvre's rate, deg/s; required by one.
+    pub rate_degps: Option<f64>,
+    /// A manoeuvre's delay after the edge, s; absent: 0.
+    pub delay_s: Option<f64>,
+    /// An over-correction's hold, s; required by one.
+    pub hold_s: Option<f64>,
+    /// The points' times, s.
+    pub times_s: Option<Points>,
+    /// The points' hand-wheel angles, deg.
+    pub angles_deg: Option<Points>,
+}
+
+json_object!(
+    RawHandWheel<'de>,
+    "controls.hand_wheel",
+    values [manoeuvre, angle_deg, rate_degps, delay_s, hold_s, times_s, angles_deg],
+);
+
+/// Why a field a manoeuvre needs is missing.
+const REQUIRED: &str = "required by this manoeuvre";
+/// Why a field of the other kind of history is given.
+const NOT_THIS_KIND: &str = "belongs to the other kind of history (points or a manoeuvre)";
+
+impl RawHandWheel<'_> {
+    /// The history (unchecked ranges: [`HandWheel::validate`]).
+    pub fn to_hand_wheel(&self) -> Result<HandWheel, Error> {
+        let manoeuvre = match self.manoeuvre {
+            None => Manoeuvre::Points,
+            Some(n) => Manoeuvre::from_name(n).ok_or(Error::UnknownName {
+                field: "controls.hand_wheel.manoeuvre",
+                accepted: Manoeuvre::ACCEPTED,
+            })?,
+        };
+        let need = |v: Option<f64>, field: &'static str| {
+            v.ok_or(Error::Inconsistent {
+                field,
+                reason: REQUIRED,
+            })
+        };
+        let refuse = |given: bool, field: &'static str| {
+            if given {
+                Err(Error::Inconsistent {
+                    field,
+                    reason: NOT_THIS_KIND,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        if manoeuvre == Manoeuvre::Points {
+            refuse(self.angle_deg.is_some(), "controls.hand_wheel.angle_deg")?;
+            refuse(self.rate_degps.is_some(), "controls.hand_wheel.rate_degps")?;
+            refuse(self.delay_s.is_some(), "controls.hand_wheel.delay_s")?;
+            refuse(self.hold_s.is_some(), "controls.hand_wheel.hold_s")?;
+            return Ok(HandWheel {
+                manoeuvre,
+                angle_deg: 0.0,
+                rate_degps: 0.0,
+                delay_s: 0.0,
+                hold_s: 0.0,
+                times_s: self.times_s.unwrap_or_default(),
+                angles_deg: self.angles_deg.unwrap_or_default(),
+            });
+        }
+        refuse(self.times_s.is_some(), "controls.hand_wheel.times_s")?;
+        refuse(self.angles_deg.is_some(), "controls.hand_wheel.angles_deg")?;
+        let hold_s = if manoeuvre == Manoeuvre::OverCorrection {
+            need(self.hold_s, "controls.hand_wheel.hold_s")?
+        } else {
+            refuse(self.hold_s.is_some(), "controls.hand_wheel.hold_s")?;
+            0.0
+        };
+        Ok(HandWheel {
+            manoeuvre,
+            angle_deg: need(self.angle_deg, "controls.hand_wheel.angle_deg")?,
+            rate_degps: need(self.rate_degps, "controls.hand_wheel.rate_degps")?,
+            delay_s: self.delay_s.unwrap_or(0.0),
+            hold_s,
+            times_s: Points::default(),
+            angles_deg: Points::default(),
+        })
+    }
+}
+
+/// Rise time of a brake ramp when none is given, s (E: a driver's pedal build-up, 0.2-0.3 s).
+pub const DEFAULT_BRAKE_RISE_S: f64 = 0.2;
+
+/// `{"demand"?, "delay_s"?, "rise_s"?, "times_s"?, "demands"?, "abs"?}` (`crate::controls`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RawBrake {
+    /// A ramp's demand (fraction of the capacity); required by a ramp.
+    pub demand: Option<f64>,
+    /// A ramp's delay, s; absent: 0.
+    pub delay_s: Option<f64>,
+    /// A ramp's rise time, s; absent: [`DEFAULT_BRAKE_RISE_S`].
+    pub rise_s: Option<f64>,
+    /// The points' times, s.
+    pub times_s: Option<Points>,
+    /// The points' demands.
+    pub demands: Option<Points>,
+    /// ABS; absent: false.
+    pub abs: Option<bool>,
+}
+
+json_object!(
+    RawBrake,
+    "controls.brake",
+    values [demand, delay_s, rise_s, times_s, demands, abs],
+);
+
+impl RawBrake {
+    /// The history (unchecked ranges: [`Brake::validate`]).
+    pub fn to_brake(&self) -> Result<Brake, Error> {
+        let abs = self.abs.unwrap_or(false);
+        if self.times_s.is_some() || self.demands.is_some() {
+            for (given, field) in [
+                (self.demand.is_some(), "controls.brake.demand"),
+                (self.delay_s.is_some(), "controls.brake.delay_s"),
+                (self.rise_s.is_some(), "controls.brake.rise_s"),
+            ] {
+                if given {
+                    return Err(Error::Inconsistent {
+                        field,
+                        reason: NOT_THIS_KIND,
+                    });
+                }
+            }
+            let mut b = Brake::ramp(0.0, 0.0, 0.0, abs);
+            b.times_s = self.times_s.unwrap_or_default();
+            b.demands = self.demands.unwrap_or_default();
+            if b.times_s.is_empty() {
+                // Only demands given: name the times as what is missing.
+                return Err(Error::Inconsistent {
+                    field: "controls.brake.times_s",
+                    reason: "a history needs 1 to 8 points",
+                });
+            }
+            return Ok(b);
+        }
+        let demand = self.demand.ok_or(Error::Inconsistent {
+            field: "controls.brake.demand",
+            reason: "required by a brake ramp (or give times_s and demands)",
+        })?;
+        Ok(Brake::ramp(
+            demand,
+            self.delay_s.unwrap_or(0.0),
+            self.rise_s.unwrap_or(DEFAULT_BRAKE_RISE_S),
+            abs,
+        ))
+    }
+}
 
 impl RawControls<'_> {
-    /// The controls; an unknown steering name is an [`Error::UnknownName`] on
-    /// `controls.steering`.
+    /// The controls; an unknown name is an [`Error::UnknownName`] on its field.
     pub fn to_controls(&self) -> Result<Controls, Error> {
+        let hand_wheel = match &self.hand_wheel {
+            Some(h) => Some(h.to_hand_wheel()?),
+            None => None,
+        };
+        let brake = match &self.brake {
+            Some(b) => Some(b.to_brake()?),
+            None => None,
+        };
         let steering = match self.steering {
+            None if hand_wheel.is_some() => Steering::Driven,
             None => Scenario::DEFAULT_CONTROLS.steering,
             Some(name) => Steering::from_name(name).ok_or(Error::UnknownName {
                 field: "controls.steering",
                 accepted: Steering::ACCEPTED,
             })?,
         };
-        Ok(Controls { steering })
+        Ok(Controls {
+            steering,
+            hand_wheel,
+            brake,
+        })
     }
 }
 
@@ -189,7 +408,7 @@ pub struct RawScenario<'a> {
     /// The vehicle; absent: the default preset.
     pub vehicle: Option<RawVehicle<'a>>,
     /// The median.
-    pub median: Option<RawMedian>,
+    pub median: Option<RawMedian<'a>>,
     /// Speed and angle at the edge.
     pub encroachment: Option<RawEncroachment>,
     /// The controls after the edge.
@@ -240,6 +459,7 @@ impl RawScenario<'_> {
             preset,
             vehicle,
             median: self.median.unwrap_or_default().to_params(),
+            surfaces: self.median.unwrap_or_default().to_surfaces()?,
             encroachment: self.encroachment.unwrap_or_default().to_encroachment(),
             controls: self.controls.unwrap_or_default().to_controls()?,
             impact: self.impact.unwrap_or_default().to_options(),

@@ -25,6 +25,12 @@
 //! with the ground. The wheels' gyroscopic moments are in: J_w Omega (w x a) for each wheel,
 //! its kingpin component on the steering (HVE's Eq. 37a), the rest on the body.
 //!
+//! **Driver inputs** (`docs/model.md` section 9; [`Model::with_controls`]): the hand-wheel angle
+//! through the column's compliance ([`steering`]) and the brake torque on each wheel's spin
+//! ([`wheel`]), both functions of the time from the edge that [`Model::step_at`] passes in;
+//! the surface under each contact ([`crate::surface`]) comes with the terrain. Without them
+//! ([`Model::new`] alone, the default scenario) every number is the one before, to the bit.
+//!
 //! **Start and end of the pre-collision stage**: see [`crate::run`] and [`Model::start_state`].
 
 pub mod barrier;
@@ -38,10 +44,11 @@ use glam::{DMat3, DQuat, DVec3};
 
 pub use state::{State, FL, FR, RL, RR, STATE_LEN};
 
+use crate::controls::Profile;
 use crate::error::Error;
 use crate::integrator;
 use crate::math;
-use crate::scenario::Steering;
+use crate::scenario::{Controls, Steering};
 use crate::terrain::Terrain;
 use crate::vehicle::{VehicleParams, WholeVehicle};
 use crate::GRAVITY_MPS2;
@@ -53,7 +60,7 @@ use state::{
 };
 use steering::SteeringSystem;
 use suspension::Suspension;
-use wheel::{SteerMotion, Tyres, WheelMotion, WheelOutput};
+use wheel::{SteerMotion, Tyres, WheelBrake, WheelMotion, WheelOutput};
 
 /// Density of still air at sea level (ISA), kg/m^3.
 pub const AIR_DENSITY_KGPM3: f64 = 1.225;
@@ -87,6 +94,22 @@ pub struct Model {
     pub whole_vehicle: WholeVehicle,
     /// The barrier face against the body's outline ([`barrier`]), when the run has full contact.
     pub barrier: Option<BarrierContact>,
+    /// The driver's inputs ([`Model::with_controls`]).
+    pub drive: Drive,
+}
+
+/// The driver's inputs as the model uses them: the histories and the brake's capacity.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Drive {
+    /// The hand-wheel angle, rad, against time from the edge (driven steering; `None`: 0).
+    pub hand_wheel_rad: Option<Profile>,
+    /// The brake demand against time from the edge (`None`: no brake).
+    pub brake_demand: Option<Profile>,
+    /// Each wheel's brake torque at full demand, N m (FL, FR, RL, RR): the vehicle's capacity
+    /// split by its front fraction, half to each wheel of an axle.
+    pub brake_capacity_nm: [f64; 4],
+    /// With ABS: the tyre's peak slip kappa* at the nominal load; 0 without.
+    pub abs_peak_slip: f64,
 }
 
 /// What one evaluation of the model saw at each wheel (for figures and tests).
@@ -122,7 +145,35 @@ impl Model {
                 * vehicle.frontal_area_m2,
             whole_vehicle: vehicle.whole_vehicle(),
             barrier: None,
+            drive: Drive {
+                brake_capacity_nm: {
+                    let front =
+                        0.5 * vehicle.brake_torque_capacity_nm * vehicle.brake_front_fraction;
+                    let rear = 0.5
+                        * vehicle.brake_torque_capacity_nm
+                        * (1.0 - vehicle.brake_front_fraction);
+                    [front, front, rear, rear]
+                },
+                ..Drive::default()
+            },
         }
+    }
+
+    /// The same model with the driver's inputs of `controls` (`docs/model.md` section 9): its
+    /// steering mode, the hand-wheel history (driven steering) and the brake history (checked
+    /// input: [`Controls::validate`]).
+    pub fn with_controls(mut self, controls: &Controls) -> Model {
+        self.steering.mode = controls.steering;
+        self.drive.hand_wheel_rad = controls.hand_wheel.map(|h| h.profile_rad());
+        self.drive.brake_demand = controls.brake.map(|b| b.profile());
+        self.drive.abs_peak_slip = match controls.brake {
+            Some(b) if b.abs => self
+                .tyres
+                .model
+                .longitudinal_peak_slip(self.tyres.model.nominal_load_n),
+            _ => 0.0,
+        };
+        self
     }
 
     /// The same model with the barrier face `contact` against the body ([`barrier`]).
@@ -201,8 +252,23 @@ impl Model {
             consider(damper, "post.contact");
             consider(friction, "impact.impulse_ratio");
         }
+        if self.drive.brake_demand.is_some() {
+            // The brake near lock: T R_e / (V_b J_w) at full demand, R_e at most R0.
+            let t = self.drive.brake_capacity_nm[FL].max(self.drive.brake_capacity_nm[RL]);
+            consider(
+                t * self.tyres.radius_m
+                    / (wheel::BRAKE_SMOOTHING_MPS * self.tyres.spin_inertia_kgm2),
+                "vehicle.brake_torque_capacity_nm",
+            );
+        }
         let st = &self.steering;
-        if st.mode == Steering::Free {
+        if st.mode == Steering::Driven {
+            consider(
+                math::sqrt(st.column_stiffness_nm_per_rad / st.inertia_kgm2),
+                "vehicle.steering_inertia_kgm2",
+            );
+        }
+        if st.mode != Steering::Held {
             let j = st.inertia_kgm2;
             let field = "vehicle.steering_inertia_kgm2";
             consider(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j), field);
@@ -246,13 +312,20 @@ impl Model {
     }
 
     /// Advances `state` by one RK4 step of `dt_s` and renormalises its quaternion; `step` (the
-    /// step's number) names a non-finite result.
+    /// step's number) names a non-finite result. The step starts at time 0 from the edge: for a
+    /// model without driver inputs, whose derivative does not depend on time; with them use
+    /// [`Model::step_at`].
     pub fn step(&self, state: &mut State, dt_s: f64, step: u32) -> Result<(), Error> {
+        self.step_at(state, 0.0, dt_s, step)
+    }
+
+    /// [`Model::step`] from the time `t_s` from the edge (what the driver's inputs see).
+    pub fn step_at(&self, state: &mut State, t_s: f64, dt_s: f64, step: u32) -> Result<(), Error> {
         integrator::rk4_step(
-            |_t, x, dx| {
-                self.derivative(x, dx);
+            |t, x, dx| {
+                self.derivative_at(t, x, dx);
             },
-            0.0,
+            t_s,
             dt_s,
             &mut state.0,
         );
@@ -261,15 +334,29 @@ impl Model {
         Ok(())
     }
 
-    /// The state's time derivative.
+    /// The state's time derivative at time 0 from the edge ([`Model::derivative_at`]).
     pub fn derivative(&self, x: &[f64; STATE_LEN], dx: &mut [f64; STATE_LEN]) -> Evaluation {
+        self.derivative_at(0.0, x, dx)
+    }
+
+    /// The state's time derivative at time `t_s` from the edge.
+    pub fn derivative_at(
+        &self,
+        t_s: f64,
+        x: &[f64; STATE_LEN],
+        dx: &mut [f64; STATE_LEN],
+    ) -> Evaluation {
         let q = quat(x);
         let rot = DMat3::from_quat(q);
         let rot_t = rot.transpose();
         let p = vec3(x, POS);
         let v = vec3(x, VEL);
         let omega = vec3(x, OMEGA);
-        let free = self.steering.mode == Steering::Free;
+        let free = self.steering.mode != Steering::Held;
+        let demand = match &self.drive.brake_demand {
+            Some(b) => b.at(t_s),
+            None => 0.0,
+        };
         let (delta, delta_rate) = if free {
             (x[STEER], x[STEER_RATE])
         } else {
@@ -332,13 +419,17 @@ impl Model {
                 spin_radps: x[SPIN + i],
                 steering,
             };
-            let out = wheel::contact(
+            let out = wheel::contact_braked(
                 &self.tyres,
                 &self.terrain,
                 &motion,
                 x[DEFL_Y + i],
                 x[DEFL_X + i],
                 x[TWIST + i],
+                WheelBrake {
+                    torque_nm: demand * self.drive.brake_capacity_nm[i],
+                    abs_peak_slip: self.drive.abs_peak_slip,
+                },
             );
             dx[DEFL_Y + i] = out.deflection_rates_mps[0];
             dx[DEFL_X + i] = out.deflection_rates_mps[1];
@@ -369,9 +460,17 @@ impl Model {
             eval.wheel_centres_m[i] = centre;
         }
 
-        let steer_accel = self
-            .steering
-            .acceleration(delta, delta_rate, eval.kingpin_moment_nm);
+        let steer_accel = if self.steering.mode == Steering::Driven {
+            let hand_wheel = match &self.drive.hand_wheel_rad {
+                Some(h) => h.at(t_s),
+                None => 0.0,
+            };
+            self.steering
+                .driven_acceleration(delta, delta_rate, eval.kingpin_moment_nm, hand_wheel)
+        } else {
+            self.steering
+                .acceleration(delta, delta_rate, eval.kingpin_moment_nm)
+        };
         if free {
             let axis = (self.steering.kingpin_axes[0] + self.steering.kingpin_axes[1]).normalize();
             system.add_moment(axis * (-self.steering.inertia_kgm2 * steer_accel));
@@ -549,7 +648,7 @@ impl Model {
         if let Some(b) = &self.barrier {
             e += b.stored_energy_j(state.position_m(), &DMat3::from_quat(q));
         }
-        if self.steering.mode == Steering::Free {
+        if self.steering.mode != Steering::Held {
             e += 0.5
                 * self.steering.inertia_kgm2
                 * state.steer_rate_radps()

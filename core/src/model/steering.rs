@@ -56,6 +56,16 @@
 //! **Held steering** ([`crate::scenario::Steering::Held`]) keeps delta = 0: the wheels are
 //! then part of the body.
 //!
+//! **Driven steering** ([`crate::scenario::Steering::Driven`], `docs/model.md` section 9): the
+//! driver's hands set the hand-wheel angle theta(t), and the column's torsional compliance joins
+//! it to the road wheels: a spring k_c (theta / i_s - delta) on the steer, with
+//! k_c = k_tb i_s^2 the torsion bar's stiffness k_tb = [`COLUMN_STIFFNESS_NM_PER_RAD`] referred
+//! to the road wheels through the ratio i_s. The steer keeps its inertia, damping and friction
+//! and the tyres' kingpin moments, so the road wheels lag and give under the tyres' moments as
+//! they would through a driver's hands: in a steady turn they stand at
+//! delta = theta / i_s + M_kp / k_c. The spring's mode, sqrt(k_c / J) (about 8 Hz), is counted
+//! in [`super::Model::fastest_mode`].
+//!
 //! **Reaction on the body.** The tyres' moments reach the body through the wheels; the part that
 //! accelerates the steering, J delta'', is taken off the body's moment about the (mean) kingpin
 //! axis, so the pair conserves angular momentum. The steering's inertia is referred to the road
@@ -79,6 +89,12 @@ pub const FRICTION_NULL_BAND_RADPS: f64 = 0.02;
 /// Stiffness of the steering stops at the lock angle, N m/rad.
 pub const STOP_RATE_NM_PER_RAD: f64 = 2.0e4;
 
+/// The column's torsional stiffness at the hand wheel, k_tb, N m/rad: the EPS torsion bar of
+/// the MathWorks systune example (143 N m/rad; `docs/steering.md` section 2.10, which also lists
+/// 172 and 115 N m/rad). The power assist, which stiffens the column as the driver feels it, is
+/// left out (an estimate on the compliant side).
+pub const COLUMN_STIFFNESS_NM_PER_RAD: f64 = 143.0;
+
 /// The steering system's constants.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteeringSystem {
@@ -98,6 +114,10 @@ pub struct SteeringSystem {
     pub friction_nm: f64,
     /// Lock angle, rad.
     pub lock_rad: f64,
+    /// Overall ratio i_s, hand wheel to road wheel.
+    pub ratio: f64,
+    /// The column's stiffness referred to the road wheels, k_c = k_tb i_s^2, N m/rad.
+    pub column_stiffness_nm_per_rad: f64,
 }
 
 impl SteeringSystem {
@@ -115,6 +135,10 @@ impl SteeringSystem {
             damping_nms_per_rad: p.steering_damping_nms_per_rad,
             friction_nm: p.steering_friction_nm,
             lock_rad: math::deg_to_rad(p.steering_lock_deg),
+            ratio: p.steering_ratio,
+            column_stiffness_nm_per_rad: COLUMN_STIFFNESS_NM_PER_RAD
+                * p.steering_ratio
+                * p.steering_ratio,
         }
     }
 
@@ -132,5 +156,18 @@ impl SteeringSystem {
             stop = -STOP_RATE_NM_PER_RAD * (delta + self.lock_rad);
         }
         (kingpin_moment_nm - self.damping_nms_per_rad * rate - friction + stop) / self.inertia_kgm2
+    }
+
+    /// [`SteeringSystem::acceleration`] of driven steering, the hand wheel at
+    /// `hand_wheel_rad`: the column's spring k_c (theta / i_s - delta) added.
+    pub fn driven_acceleration(
+        &self,
+        delta: f64,
+        rate: f64,
+        kingpin_moment_nm: f64,
+        hand_wheel_rad: f64,
+    ) -> f64 {
+        let column = self.column_stiffness_nm_per_rad * (hand_wheel_rad / self.ratio - delta);
+        self.acceleration(delta, rate, kingpin_moment_nm + column)
     }
 }

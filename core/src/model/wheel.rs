@@ -128,16 +128,59 @@
 //! J_w Omega' = M_W . a + M_rr,    M_rr = -f_rr Fz d tanh(Omega R_e / V_rr)
 //! ```
 //!
-//! M_rr is the rolling resistance (the normal load's offset ahead of the contact centre), on
+//! M_rr is the rolling resistance (its coefficient the tyre's plus the surface's under C,
+//! `crate::surface`) (the normal load's offset ahead of the contact centre), on
 //! the loaded radius d so that in steady free rolling the ground pushes back with f_rr Fz, the
 //! coefficient's definition; smoothed through zero speed over
 //! [`ROLLING_RESISTANCE_SMOOTHING_MPS`].
+//!
+//! ## Surface and brake (`docs/model.md` section 9)
+//!
+//! The surface under C ([`Terrain::grip_at`] at C's y) scales the tyre's peak friction
+//! ([`tyre::forces_on`], the bore torque's limit and the low-speed friction ellipse with it) and
+//! adds to f_rr. A brake torque T (the demand's share of the vehicle's capacity, [`WheelBrake`])
+//! acts on the spin against its sense, smoothed through zero over [`BRAKE_SMOOTHING_MPS`]:
+//!
+//! ```text
+//! J_w Omega' = M_W . a + M_rr - T g_abs tanh(Omega R_e / V_b)
+//! g_abs = 1 - smoothstep((|kappa| - k1) / (k2 - k1)),  k1 = 0.75 kappa*,  k2 = 1.25 kappa*
+//! ```
+//!
+//! Locking is the tyre's own slip physics: a torque above the tyre's moment drives the spin to
+//! near zero and the contact slides at kappa near -1. With ABS, g_abs is a pure, smooth function
+//! of the tread's slip kappa (a state), fading the torque as |kappa| passes the slip kappa* at
+//! which the longitudinal force peaks ([`TyreParams::longitudinal_peak_slip`] at the nominal
+//! load): the wheel settles near the peak instead of locking. Without a brake nothing of this
+//! is computed, and every number is the one before to the bit.
 
 use glam::DVec3;
 
 use crate::math;
 use crate::terrain::Terrain;
 use crate::tyre::{self, Slip, TyreParams};
+
+/// Wheel speed over which the brake torque's direction changes sign smoothly, V_b, m/s: the
+/// brake's rate on the spin near lock, T R_e / (V_b J_w), stays within the 1 ms step's reach for
+/// the presets at full demand (up to 0.9 of [`super::MAX_STABLE_RATE_DT`]; counted in
+/// [`super::Model::fastest_mode`]). A locked wheel then still turns at a peripheral speed below
+/// V_b (0.5-0.7 m/s for the presets): its slip is -0.97 at 80 km/h, fully on the sliding branch.
+pub const BRAKE_SMOOTHING_MPS: f64 = 1.0;
+
+/// The brake on one wheel at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelBrake {
+    /// Torque commanded, N m (0: no brake).
+    pub torque_nm: f64,
+    /// With ABS: the slip kappa* at which the tyre's longitudinal force peaks; 0: no ABS.
+    pub abs_peak_slip: f64,
+}
+
+/// The ABS factor g_abs at slip `kappa` for a peak slip `peak` (module docs).
+pub fn abs_factor(kappa: f64, peak: f64) -> f64 {
+    let (k1, k2) = (0.75 * peak, 1.25 * peak);
+    let u = ((math::abs(kappa) - k1) / (k2 - k1)).clamp(0.0, 1.0);
+    1.0 - u * u * (3.0 - 2.0 * u)
+}
 use crate::vehicle::VehicleParams;
 
 /// Speed below which the tread's standstill damping fades in, m/s.
@@ -337,7 +380,8 @@ pub struct WheelOutput {
     pub twist_rate_radps: f64,
 }
 
-/// The contact of one wheel with deflection states `u_y`, `u_x` (m) and twist `psi` (rad).
+/// The contact of one wheel with deflection states `u_y`, `u_x` (m) and twist `psi` (rad),
+/// unbraked.
 pub fn contact(
     tyres: &Tyres,
     terrain: &Terrain,
@@ -345,6 +389,19 @@ pub fn contact(
     u_y: f64,
     u_x: f64,
     psi: f64,
+) -> WheelOutput {
+    contact_braked(tyres, terrain, wheel, u_y, u_x, psi, WheelBrake::default())
+}
+
+/// [`contact`] with the brake `brake` on the wheel.
+pub fn contact_braked(
+    tyres: &Tyres,
+    terrain: &Terrain,
+    wheel: &WheelMotion,
+    u_y: f64,
+    u_x: f64,
+    psi: f64,
+    brake: WheelBrake,
 ) -> WheelOutput {
     let w = wheel.centre_m;
     // The tangent plane at the foot of W: sample below W, drop W on that plane, sample again.
@@ -408,13 +465,16 @@ pub fn contact(
     let alpha = math::asin_clamped(u_y / sigma_y);
     let r = (u_x / sigma_x).clamp(-MAX_LONGITUDINAL_SLIP_RATIO, MAX_LONGITUDINAL_SLIP_RATIO);
     let kappa = -r / math::sqrt(1.0 - r * r);
-    let f = tyre::forces(
+    let grip = terrain.grip_at(c.y);
+    let scale = grip.friction_scale;
+    let f = tyre::forces_on(
         &tyres.model,
         fz,
         Slip {
             longitudinal: kappa,
             angle_rad: alpha,
         },
+        scale,
     );
 
     let rolling = math::abs(v_x);
@@ -426,7 +486,7 @@ pub fn contact(
         carrier_rate += s.kingpin_axis * s.rate_radps;
     }
     let w_rel = carrier_rate.dot(n);
-    let (travel, k_eff) = tyres.twist_limits(tyres.max_bore_torque_nm(fz, deflection));
+    let (travel, k_eff) = tyres.twist_limits(tyres.max_bore_torque_nm(fz, deflection) * scale);
     let eps = BORE_SLIP_SMOOTHING_RADPS;
     out.twist_rate_radps = w_rel
         - (math::sqrt(w_rel * w_rel + eps * eps) / travel
@@ -447,8 +507,8 @@ pub fn contact(
         let spin_damping = 2.0 * math::sqrt(tread_rate * tyres.spin_inertia_kgm2) / r_e;
         fx -= spin_damping * v_sx * fade;
         // Held within the friction ellipse (fx / fx_max)^2 + (fy / fy_max)^2 <= 1.
-        let fy_max = tyres.model.lateral_friction_at(fz) * fz;
-        let fx_max = tyres.model.longitudinal_friction_at(fz) * fz;
+        let fy_max = tyres.model.lateral_friction_at(fz) * scale * fz;
+        let fx_max = tyres.model.longitudinal_friction_at(fz) * scale * fz;
         let used = math::hypot(fx / fx_max, fy / fy_max);
         if used > 1.0 {
             fx /= used;
@@ -460,7 +520,7 @@ pub fn contact(
     let moment = (c - w).cross(force) + n * mz;
     let about_axle = moment.dot(wheel.axle);
     // On the loaded radius d, so that in steady free rolling the ground's force is f Fz.
-    let rolling_resistance = -tyres.rolling_resistance
+    let rolling_resistance = -(tyres.rolling_resistance + grip.rolling_resistance)
         * fz
         * d
         * math::tanh(wheel.spin_radps * r_e / ROLLING_RESISTANCE_SMOOTHING_MPS);
@@ -471,6 +531,13 @@ pub fn contact(
     out.force_n = force;
     out.moment_to_body_nm = moment - wheel.axle * about_axle;
     out.spin_torque_nm = about_axle + rolling_resistance;
+    if brake.torque_nm > 0.0 {
+        let mut torque = brake.torque_nm;
+        if brake.abs_peak_slip > 0.0 {
+            torque *= abs_factor(kappa, brake.abs_peak_slip);
+        }
+        out.spin_torque_nm -= torque * math::tanh(wheel.spin_radps * r_e / BRAKE_SMOOTHING_MPS);
+    }
     if let Some(s) = wheel.steering {
         out.kingpin_moment_nm = s.kingpin_axis.dot(kingpin_offset.cross(force) + n * mz);
     }

@@ -100,8 +100,9 @@ struct Progress {
 impl<'a> Engine<'a> {
     pub(super) fn new(scenario: &'a Scenario, stop_at_contact: bool) -> Result<Engine<'a>, Error> {
         scenario.validate()?;
-        let terrain = Terrain::new(&scenario.median)?;
-        let mut model = Model::new(&scenario.vehicle, &terrain, scenario.controls.steering);
+        let terrain = Terrain::new(&scenario.median)?.with_surfaces(&scenario.surfaces)?;
+        let mut model = Model::new(&scenario.vehicle, &terrain, scenario.controls.steering)
+            .with_controls(&scenario.controls);
         let full = match (scenario.post.contact, terrain.barrier_y_m()) {
             (ContactModel::Full, Some(face)) => Some(BarrierContact::new(
                 &scenario.vehicle,
@@ -207,7 +208,8 @@ impl<'a> Engine<'a> {
         let t_next = (run.step + 1) as f64 * self.dt_s;
         let h = t_next - run.t_s;
         if h > 0.0 {
-            self.model.step(&mut run.state, h, run.step + 1)?;
+            self.model
+                .step_at(&mut run.state, run.t_s, h, run.step + 1)?;
         }
         let points = self.geometry.points(&self.model, &run.state);
         let first = run.contact.map(|c| c.point);
@@ -326,7 +328,8 @@ impl<'a> Engine<'a> {
             run.state = before;
             let partial = fraction * h;
             if partial > 0.0 {
-                self.model.step(&mut run.state, partial, run.step + 1)?;
+                self.model
+                    .step_at(&mut run.state, run.t_s, partial, run.step + 1)?;
             }
             if k == refinements {
                 return Ok(partial);

@@ -252,6 +252,10 @@ vehicle_params! {
     steering_friction_nm: [0.0, 500.0],
     /// Road-wheel steer angle at the steering stops, deg.
     steering_lock_deg: [5.0, 60.0],
+    /// Brake torque capacity, all four wheels together at full demand, N m.
+    brake_torque_capacity_nm: [0.0, 200_000.0],
+    /// Front axle's share of the brake torque (brake balance), dimensionless.
+    brake_front_fraction: [0.0, 1.0],
 }
 
 impl VehicleParams {

@@ -347,6 +347,19 @@ const CAR_STEERING_LOCK: Source = Source {
     note: "typical mean road-wheel lock of a passenger car",
 };
 
+// The brake data (docs/vehicles.md section 5), appended to every preset.
+const BRAKE_TORQUE_CAPACITY: Source = Source {
+    field: "brake_torque_capacity_nm",
+    kind: SourceKind::Estimate,
+    note: "vehicles.md 5: 1.5 m g R0, the torque that decelerates the whole vehicle at 1 g on its unloaded radius with a half again in reserve, so that full demand locks the wheels on dry asphalt",
+};
+
+const BRAKE_FRONT_FRACTION_CAR: Source = Source {
+    field: "brake_front_fraction",
+    kind: SourceKind::Estimate,
+    note: "vehicles.md 5: 70 % front, a front-engined car's usual fixed brake balance",
+};
+
 // An estimate shared by all four presets.
 const BUMP_STOP_RATE: Source = Source {
     field: "bump_stop_rate_n_per_m",
@@ -498,6 +511,8 @@ pub const C_CLASS_HATCHBACK: Preset = Preset {
         steering_damping_nms_per_rad: 150.0,
         steering_friction_nm: 1.5 * 14.5,
         steering_lock_deg: 35.0,
+        brake_torque_capacity_nm: 6500.0,
+        brake_front_fraction: 0.7,
     }),
     sources: preset_sources![
         Source {
@@ -682,6 +697,8 @@ pub const C_CLASS_HATCHBACK: Preset = Preset {
             note: "steering.md 3: hand-wheel Coulomb friction 1.5 N m (middle of 1-2, E) times the ratio 14.5",
         },
         CAR_STEERING_LOCK,
+        BRAKE_TORQUE_CAPACITY,
+        BRAKE_FRONT_FRACTION_CAR,
     ],
 };
 
@@ -735,6 +752,8 @@ pub const D_CLASS_SEDAN: Preset = Preset {
         steering_damping_nms_per_rad: 180.0,
         steering_friction_nm: 1.5 * 15.5,
         steering_lock_deg: 35.0,
+        brake_torque_capacity_nm: 7400.0,
+        brake_front_fraction: 0.7,
     }),
     sources: preset_sources![
         Source {
@@ -919,6 +938,8 @@ pub const D_CLASS_SEDAN: Preset = Preset {
             note: "steering.md 3: hand-wheel Coulomb friction 1.5 N m (middle of 1-2, E) times the ratio 15.5",
         },
         CAR_STEERING_LOCK,
+        BRAKE_TORQUE_CAPACITY,
+        BRAKE_FRONT_FRACTION_CAR,
     ],
 };
 
@@ -971,6 +992,8 @@ pub const E_CLASS_SEDAN: Preset = Preset {
         steering_damping_nms_per_rad: 210.0,
         steering_friction_nm: 1.5 * 16.0,
         steering_lock_deg: 35.0,
+        brake_torque_capacity_nm: 8300.0,
+        brake_front_fraction: 0.7,
     }),
     sources: preset_sources![
         Source {
@@ -1155,6 +1178,8 @@ pub const E_CLASS_SEDAN: Preset = Preset {
             note: "steering.md 3: hand-wheel Coulomb friction 1.5 N m (middle of 1-2, E) times the ratio 16",
         },
         CAR_STEERING_LOCK,
+        BRAKE_TORQUE_CAPACITY,
+        BRAKE_FRONT_FRACTION_CAR,
     ],
 };
 
@@ -1212,6 +1237,8 @@ pub const FULL_SIZE_PICKUP: Preset = Preset {
         steering_damping_nms_per_rad: 300.0,
         steering_friction_nm: 2.5 * 18.5,
         steering_lock_deg: 35.0,
+        brake_torque_capacity_nm: 13300.0,
+        brake_front_fraction: 0.72,
     }),
     sources: preset_sources![
         Source {
@@ -1441,6 +1468,12 @@ pub const FULL_SIZE_PICKUP: Preset = Preset {
             field: "steering_lock_deg",
             kind: SourceKind::Estimate,
             note: "typical mean road-wheel lock of a full-size pickup",
+        },
+        BRAKE_TORQUE_CAPACITY,
+        Source {
+            field: "brake_front_fraction",
+            kind: SourceKind::Estimate,
+            note: "vehicles.md 5: 72 % front, a little more than the cars' 70 % for the unladen pickup's light rear axle",
         },
     ],
 };
