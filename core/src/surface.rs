@@ -145,13 +145,21 @@ impl Surfaces {
         median: Surface::Road,
     };
 
-    /// Checks the shoulder's width (the geometry's fit is checked by the terrain).
+    /// Checks the shoulder's width: 0, or in [`SHOULDER_WIDTH_RANGE_M`] and at least
+    /// [`BORDER_BLEND_M`] (so that its two borders' blends do not overlap). The geometry's fit
+    /// is checked by the terrain.
     pub fn validate(&self) -> Result<(), Error> {
-        check(
-            "median.shoulder_width_m",
-            self.shoulder_width_m,
-            SHOULDER_WIDTH_RANGE_M,
-        )
+        let w = self.shoulder_width_m;
+        check("median.shoulder_width_m", w, SHOULDER_WIDTH_RANGE_M)?;
+        if w > 0.0 && w < BORDER_BLEND_M {
+            return Err(Error::OutOfRange {
+                field: "median.shoulder_width_m",
+                value: w,
+                min: BORDER_BLEND_M,
+                max: SHOULDER_WIDTH_RANGE_M.1,
+            });
+        }
+        Ok(())
     }
 
     /// Whether every point has the road's grip (then nothing is computed per contact).
