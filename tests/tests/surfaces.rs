@@ -1,0 +1,114 @@
+//! The median's surfaces (`docs/model.md` section 9): a car sliding down a slope steeper than
+//! its surface's friction against the particle on an incline, and holding on a flatter one.
+
+use errant_core::controls::Brake;
+use errant_core::model::Model;
+use errant_core::scenario::{Controls, Steering};
+use errant_core::surface::{Surface, Surfaces};
+use errant_core::terrain::{MedianParams, Terrain};
+use errant_core::tyre::{self, Slip, TyreParams};
+use errant_core::vehicle::presets;
+use errant_core::GRAVITY_MPS2;
+
+const DT_S: f64 = 0.001;
+
+/// A median 100 m wide of 1:`slope`, its slopes running 40 m (depth 40 / slope), with
+/// `surface` on it (the car rests at y = 30 m, on the entry slope, 20 m from either break).
+fn slope(slope: f64, surface: Surface) -> Terrain {
+    Terrain::new(&MedianParams {
+        width_m: 100.0,
+        depth_m: 40.0 / slope,
+        slope,
+        far_slope: slope,
+        barrier: false,
+        barrier_offset_m: 0.0,
+    })
+    .unwrap()
+    .with_surfaces(&Surfaces {
+        median: surface,
+        ..Surfaces::DEFAULT
+    })
+    .unwrap()
+}
+
+/// Wheels braked (full demand from the edge), the car at rest across the slope at y = y0:
+/// its position after `seconds`, and its downhill speed at two times.
+fn release(terrain: &Terrain, y0: f64, seconds: f64) -> (glam::DVec3, [f64; 2]) {
+    let p = presets::by_name("c_class_hatchback").unwrap().params;
+    let model = Model::new(&p, terrain, Steering::Held).with_controls(&Controls {
+        steering: Steering::Held,
+        hand_wheel: None,
+        brake: Some(Brake::ramp(1.0, 0.0, 0.01, false)),
+    });
+    let mut s = model.resting_state(0.0, y0, 0.0);
+    let start = s.position_m();
+    let mut speeds = [0.0; 2];
+    let steps = (seconds / DT_S).round() as u32;
+    for k in 0..steps {
+        model.step_at(&mut s, k as f64 * DT_S, DT_S, k + 1).unwrap();
+        if k + 1 == steps / 2 {
+            speeds[0] = s.velocity_mps().length();
+        }
+    }
+    speeds[1] = s.velocity_mps().length();
+    (s.position_m() - start, speeds)
+}
+
+/// On 1:2 wet turf (tan theta = 0.5, above the tyre's sliding friction there) the car, released
+/// at rest across the slope with its wheels braked, slides straight downhill with the particle's
+/// acceleration g (sin theta - mu cos theta) within 5 %, measured between 0.4 and 0.8 s (the
+/// tread's deflections built up, the car not yet turned). mu is the friction a tyre sliding
+/// sideways has in this model: its wheel does not roll (v_x = 0), so the low-speed damping is
+/// fully on and saturates at the friction ellipse's limit, the scaled peak mu_y(Fz) (`wheel.rs`,
+/// "Low-speed damping"), here at the static loads; the Magic Formula's falling branch at 90 deg
+/// (0.277 here) would give 1.96 m/s^2 instead, 25 % more: a limit of the low-speed treatment,
+/// stated in `docs/model.md` section 9. On 1:6 dry turf it stays put: after settling onto its
+/// tyres (`Model::resting_state` is near, not at, equilibrium on a slope: a few cm) its speed is
+/// under 1 mm/s at 3 s.
+#[test]
+fn sliding_down_a_steep_wet_slope_and_holding_on_a_flat_one() {
+    let p = presets::by_name("c_class_hatchback").unwrap().params;
+    let t = TyreParams::from_vehicle(&p);
+    let model = Model::new(&p, &slope(2.0, Surface::TurfWet), Steering::Held);
+    let scale = Surface::TurfWet.grip().friction_scale;
+    let (mut fy, mut fz, mut slide) = (0.0, 0.0, 0.0);
+    for c in &model.suspension.corners {
+        let load = c.static_tyre_load_n;
+        fy += t.lateral_friction_at(load) * scale * load;
+        let f = tyre::forces_on(
+            &t,
+            load,
+            Slip {
+                longitudinal: 0.0,
+                angle_rad: std::f64::consts::FRAC_PI_2,
+            },
+            scale,
+        );
+        slide += f.fy_n.abs();
+        fz += load;
+    }
+    let mu = fy / fz;
+    println!("Magic Formula at 90 deg: {:.4}", slide / fz);
+    let theta = (0.5f64).atan();
+    let particle = GRAVITY_MPS2 * (theta.sin() - mu * theta.cos());
+    let (moved, [v1, v2]) = release(&slope(2.0, Surface::TurfWet), 30.0, 0.8);
+    let measured = (v2 - v1) / 0.4;
+    println!(
+        "1:2 wet turf: mu_slide {mu:.4}, particle {particle:.3} m/s^2, car {measured:.3} m/s^2, \
+         moved ({:.3}, {:.3}, {:.3}) m",
+        moved.x, moved.y, moved.z
+    );
+    assert!(particle > 0.0);
+    assert!(
+        (measured / particle - 1.0).abs() < 0.05,
+        "{measured} against {particle}"
+    );
+    assert!(moved.y < 0.0 && moved.x.abs() < 0.05 * moved.y.abs());
+    let (held, [_, speed]) = release(&slope(6.0, Surface::TurfDry), 30.0, 3.0);
+    println!(
+        "1:6 dry turf: settled {:.3} m, speed at 3 s {speed:.2e} m/s",
+        held.length()
+    );
+    assert!(held.length() < 0.05, "moved {held}");
+    assert!(speed < 1e-3, "speed {speed}");
+}
