@@ -60,9 +60,19 @@ Scenario (one JSON object; every field optional, a null reads as absent; units i
                    `errant help impact`).
     median         {\"width_m\": 22.86 [1, 200], \"depth_m\": 1.905 [0, 20],
                     \"slope\": 6 [1, 100] (1:N), \"far_slope\": = slope [1, 100],
-                    \"barrier\": true, \"barrier_offset_m\": 0 (on the flat bottom)}
+                    \"barrier\": true, \"barrier_offset_m\": 0 (on the flat bottom),
+                    \"shoulder_width_m\": 0 (0 or [0.5, 10]; flat, the slope starts inside it),
+                    \"shoulder\": \"paved_dry\", \"surface\": \"road\" (one friction everywhere);
+                    surfaces: road, paved_dry, paved_wet, turf_dry, turf_wet, soil}
     encroachment   {\"speed_kmh\": 60 [1, 200], \"angle_deg\": 10 [0.5, 60]}
-    controls       {\"steering\": \"free\" (let go, default) | \"held\" (straight ahead)}
+    controls       {\"steering\": \"free\" (let go, default) | \"held\" (straight ahead) |
+                    \"driven\" (the hand wheel set by hand_wheel, the default when it is given),
+                    \"hand_wheel\": {\"times_s\": [..] [0, 120], \"angles_deg\": [..] [-720, 720]}
+                      (1-8 points) | {\"manoeuvre\": \"steer_back\" | \"over_correction\",
+                      \"angle_deg\" [-720, 720] (+ towards the road), \"rate_degps\" [1, 2000],
+                      \"delay_s\": 0 [0, 60], \"hold_s\" [0, 60] (over_correction)},
+                    \"brake\": {\"demand\" [0, 1], \"delay_s\": 0, \"rise_s\": 0.2 [0.01, 10]} |
+                      {\"times_s\": [..], \"demands\": [..] [0, 1]}, with \"abs\": false}
     impact         {\"impulse_ratio\": 0.3 [0, 10], \"restitution\": absent = Eq. 19 [0, 1],
                     \"barrier_mass_kg\": 1e7, \"barrier_yaw_inertia_kgm2\": 1e7 [1, 1e15]}
     post           {\"contact\": \"full\" (default: the body's outline against the barrier for
