@@ -347,17 +347,17 @@ const CAR_STEERING_LOCK: Source = Source {
     note: "typical mean road-wheel lock of a passenger car",
 };
 
-// The brake data (docs/vehicles.md section 5), appended to every preset.
+// The brake data (docs/vehicles.md section 8), appended to every preset.
 const BRAKE_TORQUE_CAPACITY: Source = Source {
     field: "brake_torque_capacity_nm",
     kind: SourceKind::Estimate,
-    note: "vehicles.md 5: 1.5 m g R0, the torque that decelerates the whole vehicle at 1 g on its unloaded radius with a half again in reserve, so that full demand locks the wheels on dry asphalt",
+    note: "vehicles.md 8: 1.5 m g R0, the torque that decelerates the whole vehicle at 1 g on its unloaded radius with a half again in reserve, so that full demand locks the wheels on dry asphalt",
 };
 
 const BRAKE_FRONT_FRACTION_CAR: Source = Source {
     field: "brake_front_fraction",
     kind: SourceKind::Estimate,
-    note: "vehicles.md 5: 70 % front, a front-engined car's usual fixed brake balance",
+    note: "vehicles.md 8: 70 % front, a front-engined car's usual fixed brake balance",
 };
 
 // An estimate shared by all four presets.
@@ -1473,7 +1473,7 @@ pub const FULL_SIZE_PICKUP: Preset = Preset {
         Source {
             field: "brake_front_fraction",
             kind: SourceKind::Estimate,
-            note: "vehicles.md 5: 72 % front, a little more than the cars' 70 % for the unladen pickup's light rear axle",
+            note: "vehicles.md 8: 72 % front, a little more than the cars' 70 % for the unladen pickup's light rear axle",
         },
     ],
 };
