@@ -274,12 +274,12 @@ fn out_of_range_values_are_named_with_their_range() {
         error_of(r#"{"controls": {"steering": "loose"}}"#),
         Error::UnknownName {
             field: "controls.steering",
-            accepted: "free, held",
+            accepted: "free, held, driven",
         }
     );
     assert_eq!(
         error_of(r#"{"controls": {"steering": "loose"}}"#).to_string(),
-        "controls.steering: unknown name; accepted: free, held"
+        "controls.steering: unknown name; accepted: free, held, driven"
     );
     assert_eq!(
         error_of(r#"{"vehicle": {"preset": "tank"}}"#).field(),

@@ -284,7 +284,7 @@ fn strings_need_valid_escapes_and_utf8() {
         scenario_error(r#"{"controls": {"steering": "\u0068eld"}}"#),
         Error::UnknownName {
             field: "controls.steering",
-            accepted: "free, held"
+            accepted: "free, held, driven"
         }
     );
 }
