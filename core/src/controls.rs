@@ -223,8 +223,9 @@ impl Manoeuvre {
     pub const ACCEPTED: &'static str = "points, steer_back, over_correction";
 }
 
-/// The steering-wheel angle history (`controls.hand_wheel`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// The steering-wheel angle history (`controls.hand_wheel`). Serialised in the input's shape,
+/// with only the fields of its kind, so that the echo reads back.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HandWheel {
     /// Which history.
     pub manoeuvre: Manoeuvre,
@@ -335,7 +336,9 @@ impl HandWheel {
 }
 
 /// The brake demand history (`controls.brake`): a ramp or free points, with or without ABS.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// Serialised in the input's shape, with only the fields of its kind, so that the echo reads
+/// back.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Brake {
     /// A ramp's final demand, the fraction of the brake torque capacity (absent with points).
     pub demand: f64,
@@ -406,3 +409,43 @@ impl Brake {
 }
 
 serialize_as_name!(Manoeuvre);
+
+impl Serialize for HandWheel {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(None)?;
+        map.serialize_entry("manoeuvre", &self.manoeuvre)?;
+        match self.manoeuvre {
+            Manoeuvre::Points => {
+                map.serialize_entry("times_s", &self.times_s)?;
+                map.serialize_entry("angles_deg", &self.angles_deg)?;
+            }
+            Manoeuvre::SteerBack | Manoeuvre::OverCorrection => {
+                map.serialize_entry("angle_deg", &self.angle_deg)?;
+                map.serialize_entry("rate_degps", &self.rate_degps)?;
+                map.serialize_entry("delay_s", &self.delay_s)?;
+                if self.manoeuvre == Manoeuvre::OverCorrection {
+                    map.serialize_entry("hold_s", &self.hold_s)?;
+                }
+            }
+        }
+        map.end()
+    }
+}
+
+impl Serialize for Brake {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(None)?;
+        if self.times_s.is_empty() && self.demands.is_empty() {
+            map.serialize_entry("demand", &self.demand)?;
+            map.serialize_entry("delay_s", &self.delay_s)?;
+            map.serialize_entry("rise_s", &self.rise_s)?;
+        } else {
+            map.serialize_entry("times_s", &self.times_s)?;
+            map.serialize_entry("demands", &self.demands)?;
+        }
+        map.serialize_entry("abs", &self.abs)?;
+        map.end()
+    }
+}

@@ -132,9 +132,12 @@ pub struct Controls {
     /// The steering (default [`Steering::Free`]; [`Steering::Driven`] when a hand-wheel history
     /// is given).
     pub steering: Steering,
-    /// The hand-wheel angle history, with [`Steering::Driven`] only (default none).
+    /// The hand-wheel angle history, with [`Steering::Driven`] only (default none; left out of
+    /// the echo when none, as in the input).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub hand_wheel: Option<HandWheel>,
-    /// The brake demand history (default none: no brake).
+    /// The brake demand history (default none: no brake; left out of the echo when none).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub brake: Option<Brake>,
 }
 

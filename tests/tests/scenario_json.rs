@@ -603,3 +603,55 @@ fn trajectory_csv_reads_back_to_the_samples() {
         );
     }
 }
+
+/// The driver's inputs and the median's surfaces echo in the input's shape, each history with
+/// only the fields of its kind, and the echo (written by the core's own serialiser) reads back
+/// to the same scenario; a scenario without them echoes no `hand_wheel` or `brake` key.
+#[test]
+fn driver_inputs_and_surfaces_echo_and_read_back() {
+    let texts = [
+        r#"{"controls": {"hand_wheel": {"times_s": [0, 0.5, 1.5], "angles_deg": [0, 40, -20]},
+            "brake": {"times_s": [0.2, 0.6], "demands": [0, 0.8], "abs": true}},
+            "median": {"width_m": 30, "shoulder_width_m": 2.5, "shoulder": "paved_wet", "surface": "turf_wet"}}"#,
+        r#"{"controls": {"steering": "driven", "hand_wheel": {"manoeuvre": "steer_back",
+            "angle_deg": 60, "rate_degps": 200, "delay_s": 0.4}, "brake": {"demand": 0.5}}}"#,
+        r#"{"controls": {"hand_wheel": {"manoeuvre": "over_correction", "angle_deg": 45,
+            "rate_degps": 300, "hold_s": 0.6}, "brake": {"demand": 1, "delay_s": 0.3,
+            "rise_s": 0.25, "abs": false}}, "median": {"surface": "soil"}}"#,
+        r#"{"controls": {"steering": "held"}, "median": {"width_m": 30, "shoulder_width_m": 3}}"#,
+    ];
+    for text in texts {
+        let s = scenario(text).unwrap_or_else(|e| panic!("{text}: {e:?}"));
+        let mut buf = [0u8; 16384];
+        let n = write::to_slice(&ScenarioJson(&s), &mut buf, "scenario").unwrap();
+        let echo: Value = serde_json::from_slice(&buf[..n]).unwrap();
+        if let Some(h) = echo["controls"].get("hand_wheel") {
+            let keys: Vec<&str> = h.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+            let points = h["manoeuvre"] == "points";
+            assert_eq!(points, keys.contains(&"times_s"), "{text}: {keys:?}");
+            assert_eq!(!points, keys.contains(&"rate_degps"), "{text}: {keys:?}");
+        }
+        if let Some(b) = echo["controls"].get("brake") {
+            let ramp = b.get("demand").is_some();
+            assert_eq!(!ramp, b.get("times_s").is_some(), "{text}: {b}");
+        }
+        assert_eq!(
+            parse_scenario(&buf[..n]).unwrap(),
+            s,
+            "{text} echoed as {echo}"
+        );
+    }
+    let plain = scenario("{}").unwrap();
+    let mut buf = [0u8; 16384];
+    let n = write::to_slice(&ScenarioJson(&plain), &mut buf, "scenario").unwrap();
+    let echo: Value = serde_json::from_slice(&buf[..n]).unwrap();
+    let controls: Vec<&str> = echo["controls"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(|k| k.as_str())
+        .collect();
+    assert_eq!(controls, ["steering"]);
+    assert_eq!(echo["median"]["surface"], "road");
+    assert_eq!(echo["median"]["shoulder_width_m"].as_f64(), Some(0.0));
+}

@@ -16,6 +16,7 @@ use crate::impact::{BarrierCase, ImpactReport, Regime, RestitutionRule};
 use crate::redirection::Redirection;
 use crate::run::{Column, Contact, End, Metrics, RunResult, Sample, Verdict};
 use crate::scenario::Scenario;
+use crate::surface::Surface;
 use crate::vehicle::{presets::Preset, SourceKind, VehicleParams, PRESETS};
 use crate::VERSION;
 
@@ -310,6 +311,9 @@ struct MedianJson {
     far_slope: f64,
     barrier: bool,
     barrier_offset_m: f64,
+    shoulder_width_m: f64,
+    shoulder: Surface,
+    surface: Surface,
 }
 
 /// A scenario as understood, every default filled in, in the shape of the input
@@ -333,6 +337,9 @@ impl Serialize for ScenarioJson<'_> {
                 far_slope: m.far_slope,
                 barrier: m.barrier,
                 barrier_offset_m: m.barrier_offset_m,
+                shoulder_width_m: s.surfaces.shoulder_width_m,
+                shoulder: s.surfaces.shoulder,
+                surface: s.surfaces.median,
             },
         )?;
         map.serialize_entry("encroachment", &s.encroachment)?;
