@@ -136,7 +136,7 @@ const VEHICLE_PARAMS = errant.vehicleFields().map((f) => f.name);
 const SCENARIO = {
   '': ['controls', 'encroachment', 'impact', 'median', 'post', 'solver', 'vehicle'],
   vehicle: ['preset', ...VEHICLE_PARAMS].sort(),
-  median: ['barrier', 'barrier_offset_m', 'depth_m', 'far_slope', 'slope', 'width_m'],
+  median: ['barrier', 'barrier_offset_m', 'depth_m', 'far_slope', 'shoulder', 'shoulder_width_m', 'slope', 'surface', 'width_m'],
   encroachment: ['angle_deg', 'speed_kmh'],
   controls: ['steering'],
   impact: ['barrier_mass_kg', 'barrier_yaw_inertia_kgm2', 'impulse_ratio', 'restitution'],
