@@ -45,6 +45,7 @@ cross:
 ## firmware: the core in QEMU (Cortex-M4F, M7): one run, and the study (M7; M4F with ERRANT_FIRMWARE_STUDY_M4F=1), equal to the host bit for bit; memory, work
 firmware:
 	.ci/firmware.sh
+	ERRANT_SCENARIO=tests/fixtures/all_inputs.json ERRANT_FIRMWARE_TAG=inputs ERRANT_FIRMWARE_STUDY=0 .ci/firmware.sh
 
 ## web: the wasm package under node against the CLI, and the page in headless Chromium
 web:

@@ -39,6 +39,12 @@
 #
 # Usage: .ci/firmware.sh                   (`make firmware`; part of `make test`)
 #        ERRANT_SCENARIO=f.json .ci/firmware.sh    the single-run image embeds another scenario
+#        ERRANT_FIRMWARE_STUDY=0 .ci/firmware.sh   the single run only (no study image run)
+#        ERRANT_FIRMWARE_TAG=x .ci/firmware.sh     output in target/firmware-run-x/ (the images'
+#                                          build directories are shared: run one at a time)
+# `make firmware` runs it twice: the default scenario `{}` with the study, then
+# tests/fixtures/all_inputs.json (every driver input and surface in use: a steer-back, a brake
+# history with ABS, a wet paved shoulder and wet turf; 6 s, tag `inputs`) without it.
 #        ERRANT_FIRMWARE_STUDY_M4F=1 .ci/firmware.sh   also the study on the M4F
 #        ERRANT_STUDY_CONTACT=full .ci/firmware.sh     the study under full contact
 #        CPI=1.5 .ci/firmware.sh           cycles per instruction assumed for the real-time factor
@@ -49,7 +55,7 @@ cd "$(dirname "$0")/.."
 root=$PWD
 crate=$root/tests/firmware
 target=thumbv7em-none-eabihf
-out=$root/target/firmware-run
+out=$root/target/firmware-run${ERRANT_FIRMWARE_TAG:+-$ERRANT_FIRMWARE_TAG}
 mkdir -p "$out"
 started=$(date +%s)
 
@@ -72,6 +78,7 @@ CLOCK_HZ=168000000
 CPI=${CPI:-1.5}
 QEMU_TIMEOUT_S=${QEMU_TIMEOUT_S:-900}
 STUDY_M4F=${ERRANT_FIRMWARE_STUDY_M4F:-0}
+STUDY=${ERRANT_FIRMWARE_STUDY:-1}
 export ERRANT_STUDY_CONTACT=${ERRANT_STUDY_CONTACT:-paper}
 
 # The scenario: the file embedded by build.rs (ERRANT_SCENARIO), or `{}`, its default; the host
@@ -110,11 +117,13 @@ cli=$root/target/release/errant
   grep -v "^s " "$out/host.out" >&2
   exit 1
 }
-"$host" --study "$ERRANT_STUDY_CONTACT" >"$out/host-study.out"
 "$cli" run --digest "$scenario" >"$out/cli.digest"
 "$cli" run "$scenario" >"$out/cli.json"
 "$cli" run --csv "$scenario" >"$out/cli.csv"
-"$cli" study --csv --contact "$ERRANT_STUDY_CONTACT" >"$out/cli-study.csv"
+if [ "$STUDY" = 1 ]; then
+  "$host" --study "$ERRANT_STUDY_CONTACT" >"$out/host-study.out"
+  "$cli" study --csv --contact "$ERRANT_STUDY_CONTACT" >"$out/cli-study.csv"
+fi
 echo "host: $(grep '^end ' "$out/host.out"); CLI: $(cat "$out/cli.digest")"
 
 # The CLI's lines in the image's form: the JSON with its trajectory columns emptied (the summary
@@ -124,7 +133,9 @@ head=${cli_json%%,\"trajectory\":*}
 tail=${cli_json#"$head"}
 printf 'json %s%s\n' "$head" "$(sed 's/\[[^]]*\]/[]/g' <<<"$tail")" >"$out/cli.summary"
 sed '1d; s/,/ /g; s/^/s /' "$out/cli.csv" >"$out/cli.samples"
-awk -F, 'NR > 1 { print "run", $1, $2, $3, $4, $NF }' "$out/cli-study.csv" >"$out/cli-study.runs"
+if [ "$STUDY" = 1 ]; then
+  awk -F, 'NR > 1 { print "run", $1, $2, $3, $4, $NF }' "$out/cli-study.csv" >"$out/cli-study.runs"
+fi
 
 # build_images NAME QUIET_RUN [RUSTFLAGS]: builds both images into target/firmware-NAME; prints
 # their dir. QUIET_RUN 0: the single-run image does not time the run a second time, quietly.
@@ -349,12 +360,16 @@ rm -f "$out"/*.status
 m4f_jobs=$!
 (
   qemu m7 cortex-m7 mps2-an500 "$m7/errant-firmware" "$QEMU_TIMEOUT_S"
-  qemu m7-study cortex-m7 mps2-an500 "$m7/errant-study" "$QEMU_TIMEOUT_S"
+  if [ "$STUDY" = 1 ]; then
+    qemu m7-study cortex-m7 mps2-an500 "$m7/errant-study" "$QEMU_TIMEOUT_S"
+  fi
 ) &
 m7_jobs=$!
 fail=0
 check_run m7 "$m7/errant-firmware" || fail=1
-check_study m7-study "$m7/errant-study" || fail=1
+if [ "$STUDY" = 1 ]; then
+  check_study m7-study "$m7/errant-study" || fail=1
+fi
 check_run m4f "$m4f/errant-firmware" || fail=1
 if [ "$STUDY_M4F" = 1 ]; then
   check_study m4f-study "$m4f/errant-study" || fail=1
