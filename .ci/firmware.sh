@@ -62,10 +62,11 @@ started=$(date +%s)
 # Budgets: a mid-range Cortex-M4F at 168 MHz (STM32F407 class: 1 MiB flash, 192 KiB SRAM of
 # which 64 KiB is the core-coupled CCM, where the stack can sit). The images hold no static
 # data (.data + .bss = 0); the stack's peak is the run's engine and state (39 numbers, RK4's
-# stages), the summary's 8 KiB buffer (SUMMARY_CAPACITY) and, beside it, the strict JSON reader
-# reading the summary's scenario back at its deepest (about 2.6 KiB a nested object): 34.3 KiB
-# on the M7 image, 32.2 KiB on the M4F one with the default scenario (28.3 and 29.6 KiB before
-# that read-back was added), half the CCM.
+# stages), the summary's 10 KiB buffer (SUMMARY_CAPACITY: the driver's histories are echoed in
+# it) and, beside it, the strict JSON reader reading the summary's scenario back at its deepest
+# (about 2.6 KiB a nested object): 41.4 KiB on the M4F image with tests/fixtures/all_inputs.json
+# and the 8 KiB buffer (34.3 KiB on the M7, 32.2 KiB on the M4F with the default scenario before
+# the inputs came), some 2 KiB more with 10 KiB; under two thirds of the CCM.
 FLASH_BUDGET=$((1024 * 1024))
 STATIC_RAM_BUDGET=$((192 * 1024))
 STACK_BUDGET=$((64 * 1024))

@@ -67,8 +67,12 @@ pub fn study_post(name: &str) -> Option<PostOptions> {
 /// `loss_of_contact`, `exit_box` and `occupant` their whole objects
 /// (`errant_core::redirection`), and 64 bytes for longer names: about 7400 bytes.
 /// .ci/firmware.sh computes that bound from the line printed and fails if it passes this
-/// capacity. 8 KiB leaves about 10 % over the bound, 39 % over the default run.
-pub const SUMMARY_CAPACITY: usize = 8 * 1024;
+/// capacity. The driver's histories and the surfaces (`docs/model.md` section 9) add to the
+/// echoed scenario: tests/fixtures/all_inputs.json (a steer-back and a three-point brake
+/// history) is 5558 bytes with a bound of 7952; with eight points in each of the four
+/// histories (`errant_core::controls::MAX_POINTS`), 32 numbers at 24 characters, the bound is
+/// about 8600. 10 KiB leaves about 15 % over that, 2 KiB of stack more than the 8 KiB before.
+pub const SUMMARY_CAPACITY: usize = 10 * 1024;
 
 /// What a run gave, for the image's measurements.
 #[derive(Debug, Clone, Copy)]
