@@ -17,8 +17,13 @@ mod checks;
 use std::path::PathBuf;
 
 use errant_core::config::impact::ImpactCase;
+use errant_core::controls::{
+    Brake, HandWheel, Manoeuvre, Points, HAND_WHEEL_RANGE_DEG, HAND_WHEEL_RATE_RANGE_DEGPS,
+    MAX_POINTS,
+};
 use errant_core::impact::{BarrierCase, ImpactVehicle, Restitution};
 use errant_core::scenario::{ContactModel, Scenario, Steering};
+use errant_core::surface::{Surface, BORDER_BLEND_M, SHOULDER_WIDTH_RANGE_M};
 use errant_core::terrain::{MedianParams, SLOPE_BREAK_ROUNDING_M};
 use errant_core::vehicle::presets::PRESETS;
 use errant_tests::SplitMix64;
@@ -107,7 +112,8 @@ pub fn random_median(rng: &mut SplitMix64, space: &ScenarioSpace) -> MedianParam
 const MAX_NEAR_RUN_S: f64 = 0.3;
 
 /// A checked scenario of `space`: a preset, a [`random_median`], speed and angle, the steering
-/// let go or held, the contact points, the impact options (mu in [0, 1.5], e by Eq. 19 or given),
+/// let go or held (or driven, [`random_inputs`]), the driver's inputs and surfaces, the contact
+/// model, the impact options (mu in [0, 1.5], e by Eq. 19 or given),
 /// and a short run (dt 0.5 or 1 ms, a sample every 1-20 steps, `max_time_s` drawn from the space,
 /// after the time to reach a near barrier, if it has one).
 pub fn random_scenario(rng: &mut SplitMix64, space: &ScenarioSpace) -> Scenario {
@@ -138,10 +144,83 @@ pub fn random_scenario(rng: &mut SplitMix64, space: &ScenarioSpace) -> Scenario 
         let lateral_mps = s.encroachment.speed_mps() * s.encroachment.angle_deg.to_radians().sin();
         s.solver.max_time_s = (across_m / lateral_mps + s.solver.max_time_s).min(MAX_NEAR_RUN_S);
     }
+    random_inputs(rng, &mut s);
     if let Err(e) = s.validate() {
         panic!("the generator drew a bad scenario ({e}): {s:?}");
     }
     s
+}
+
+/// A time within the short runs, s.
+fn soon(rng: &mut SplitMix64) -> f64 {
+    rng.uniform(0.0, 0.25)
+}
+
+/// The driver's inputs and the surfaces (`docs/model.md` section 9), each half the time: a
+/// hand-wheel history (a steer-back, an over-correction or 1-8 free points, any angle and rate
+/// in range) with the steering driven; a brake ramp or 1-8 points, ABS or not; a shoulder (as
+/// wide as fits beside the barrier, at least the border's blend) and any named surfaces.
+fn random_inputs(rng: &mut SplitMix64, s: &mut Scenario) {
+    let angle = |rng: &mut SplitMix64| rng.uniform(HAND_WHEEL_RANGE_DEG.0, HAND_WHEEL_RANGE_DEG.1);
+    let points = |rng: &mut SplitMix64, value: &dyn Fn(&mut SplitMix64) -> f64| {
+        let n = 1 + (rng.next_u64() % MAX_POINTS as u64) as usize;
+        let (mut times, mut values) = (Points::default(), Points::default());
+        let mut t = soon(rng);
+        for _ in 0..n {
+            times.push(t);
+            values.push(value(rng));
+            t += rng.uniform(0.001, 0.1);
+        }
+        (times, values)
+    };
+    if chance(rng, 0.5) {
+        let rate = rng.uniform(HAND_WHEEL_RATE_RANGE_DEGPS.0, HAND_WHEEL_RATE_RANGE_DEGPS.1);
+        let mut h = HandWheel::steer_back(angle(rng), rate, soon(rng));
+        match rng.next_u64() % 3 {
+            0 => {}
+            1 => {
+                h.manoeuvre = Manoeuvre::OverCorrection;
+                h.hold_s = soon(rng);
+            }
+            _ => {
+                let (times, angles) = points(rng, &angle);
+                h = HandWheel::points(times.as_slice(), angles.as_slice());
+            }
+        }
+        s.controls.steering = Steering::Driven;
+        s.controls.hand_wheel = Some(h);
+    }
+    if chance(rng, 0.5) {
+        let abs = chance(rng, 0.5);
+        let mut b = Brake::ramp(
+            rng.uniform(0.0, 1.0),
+            soon(rng),
+            rng.uniform(0.01, 0.3),
+            abs,
+        );
+        if chance(rng, 0.5) {
+            let (times, demands) = points(rng, &|rng: &mut SplitMix64| rng.uniform(0.0, 1.0));
+            b.times_s = times;
+            b.demands = demands;
+        }
+        s.controls.brake = Some(b);
+    }
+    if chance(rng, 0.5) {
+        let m = &s.median;
+        let entry_toe = 0.5 * m.width_m - m.slope * m.depth_m;
+        let far_toe = -0.5 * m.width_m + m.far_slope * m.depth_m;
+        let room = if m.barrier {
+            (entry_toe - m.barrier_offset_m).min(m.barrier_offset_m - far_toe)
+        } else {
+            0.5 * (entry_toe - far_toe)
+        };
+        let widest = (0.999 * room).min(SHOULDER_WIDTH_RANGE_M.1);
+        if widest >= BORDER_BLEND_M {
+            s.surfaces.shoulder_width_m = rng.uniform(BORDER_BLEND_M, widest);
+        }
+        s.surfaces.shoulder = pick(rng, &Surface::ALL);
+        s.surfaces.median = pick(rng, &Surface::ALL);
+    }
 }
 
 /// What [`check_scenario`] saw over many cases.
