@@ -155,7 +155,7 @@ fn split_friction_braking_yaws_towards_the_higher_friction() {
     let yaw_rate = |s: &errant_core::model::State| (s.orientation() * s.angular_velocity_radps()).z;
     let (t_check, window) = (0.3, 0.01);
     let mut k = 0u32;
-    let mut step = |s: &mut errant_core::model::State, until: f64, k: &mut u32| {
+    let step = |s: &mut errant_core::model::State, until: f64, k: &mut u32| {
         while (*k as f64) * DT_S < until - 1e-9 {
             model.step_at(s, *k as f64 * DT_S, DT_S, *k + 1).unwrap();
             *k += 1;
