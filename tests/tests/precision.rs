@@ -1,0 +1,102 @@
+//! Would single precision do? The drift of the paper's 36 runs to the barrier when the state is
+//! held in f32 between steps (every number of the state rounded to the nearest f32 after each
+//! step, the arithmetic inside a step left in f64), against the same runs in f64, at the time
+//! the f64 run reaches the barrier. A build whose floats are all f32 (the Cortex-M4F's FPU is
+//! single precision) rounds at least this much, so this is a lower bound on its drift: had it
+//! been over the accuracy the step's choice is held to (`docs/performance.md`: 1 cm, 0.1 deg,
+//! 0.01 m/s at the contact), no f32 build could hold that accuracy. It is not (measured: 0.5 mm,
+//! 0.0002 deg, 0.0002 m/s at worst), so the storage of the state does not rule f32 out; the
+//! rounding inside each derivative (the tyre's deflection a difference of positions, the
+//! transcendentals) is what a real f32 build would add, and only such a build can measure it.
+//!
+//! The harness is first held to the core's own run: the f64 loop here (the same model, the
+//! same `Model::step_at` calls) gives every 10 ms sample of `run::pre_collision` to the bit.
+//! Run with `--nocapture` for the figures.
+
+use errant_core::model::barrier::BarrierContact;
+use errant_core::model::{Model, State};
+use errant_core::run;
+use errant_core::scenario::{ContactModel, Scenario};
+use errant_core::study;
+use errant_core::terrain::Terrain;
+
+/// The CG position, heading (deg) and speed of a state.
+fn pose(s: &State) -> (glam::DVec3, f64, f64) {
+    let f = s.orientation() * glam::DVec3::X;
+    (
+        s.position_m(),
+        f.y.atan2(f.x).to_degrees(),
+        s.velocity_mps().length(),
+    )
+}
+
+/// The model the run builds for `s` (`run::stepper`): the barrier's lasting contact in it under
+/// full contact (it acts on no corner before the contact).
+fn model_of(s: &Scenario) -> Model {
+    let terrain = Terrain::new(&s.median)
+        .unwrap()
+        .with_surfaces(&s.surfaces)
+        .unwrap();
+    let model = Model::new(&s.vehicle, &terrain, s.controls.steering).with_controls(&s.controls);
+    match (s.post.contact, terrain.barrier_y_m()) {
+        (ContactModel::Full, Some(face)) => {
+            model.with_barrier(BarrierContact::new(&s.vehicle, face, &s.impact))
+        }
+        _ => model,
+    }
+}
+
+#[test]
+fn a_state_held_in_f32_stays_within_the_contact_accuracy() {
+    let (mut worst_pos, mut worst_heading, mut worst_speed) = (0.0f64, 0.0f64, 0.0f64);
+    let mut worst_case = String::new();
+    for case in study::cases() {
+        let scenario = case.scenario();
+        let mut samples = Vec::new();
+        let result = run::pre_collision(&scenario, |s| samples.push(*s)).unwrap();
+        let contact = result.contact.expect("every study run reaches the barrier");
+        let model = model_of(&scenario);
+        let dt = scenario.solver.dt_s;
+        let start = model.start_state(
+            scenario.encroachment.speed_mps(),
+            scenario.encroachment.heading_rad(),
+        );
+        let (mut exact, mut single) = (start, start);
+        let steps = (contact.time_s / dt).floor() as u32;
+        let mut next_sample = samples.iter().skip(1).peekable();
+        for k in 0..steps {
+            // The run's own grid: to t_{k+1} = (k + 1) dt from t_k, h = t_{k+1} - t_k.
+            let t = f64::from(k) * dt;
+            let h = f64::from(k + 1) * dt - t;
+            model.step_at(&mut exact, t, h, k + 1).unwrap();
+            model.step_at(&mut single, t, h, k + 1).unwrap();
+            for x in single.0.iter_mut() {
+                *x = f64::from(*x as f32);
+            }
+            if let Some(s) = next_sample.next_if(|s| s.t_s == f64::from(k + 1) * dt) {
+                let p = exact.position_m();
+                assert_eq!((p.x, p.y), (s.x_m, s.y_m), "{case:?} at {} s", s.t_s);
+            }
+        }
+        let (pe, he, ve) = pose(&exact);
+        let (ps, hs, vs) = pose(&single);
+        let (dp, dh, dv) = ((ps - pe).length(), (hs - he).abs(), (vs - ve).abs());
+        if dp > worst_pos {
+            worst_case = format!(
+                "{} 1:{} {} deg ({steps} steps)",
+                case.preset.name, case.slope, case.angle_deg
+            );
+        }
+        worst_pos = worst_pos.max(dp);
+        worst_heading = worst_heading.max(dh);
+        worst_speed = worst_speed.max(dv);
+    }
+    println!(
+        "state held in f32, at the f64 run's contact, worst of 36: position {:.2} cm ({worst_case}), \
+         heading {worst_heading:.4} deg, speed {worst_speed:.5} m/s",
+        100.0 * worst_pos
+    );
+    assert!(worst_pos < 0.01, "position {worst_pos} m");
+    assert!(worst_heading < 0.1, "heading {worst_heading} deg");
+    assert!(worst_speed < 0.01, "speed {worst_speed} m/s");
+}
