@@ -128,7 +128,11 @@ pub fn defaults() -> Result<JsValue, JsValue> {
 
 /// The median of a scenario (JSON text), for drawing: `{breaks_y_m: [entry edge, entry toe,
 /// far toe, far edge], barrier_y_m (or null), rounding_m, profile: Float64Array [y0, z0, y1, z1,
-/// ...]}`, the ground's height from the core's terrain. Throws as [`run`] does.
+/// ...], edges_y_m: [entry, far], shoulder_width_m, zones: [{surface, from_y_m, to_y_m}],
+/// friction_scale: Float64Array}`, the ground's height and the surfaces from the core's terrain
+/// (with a shoulder, `breaks_y_m` starts and ends where the slopes start, a shoulder's width
+/// inside `edges_y_m`; `friction_scale` is the tyre's friction scale at each profile point).
+/// Throws as [`run`] does.
 #[wasm_bindgen]
 pub fn median(scenario_json: &str) -> Result<JsValue, JsValue> {
     let m = native::median_profile(scenario_json.as_bytes()).map_err(|e| js_error(&e))?;
@@ -141,6 +145,72 @@ pub fn median(scenario_json: &str) -> Result<JsValue, JsValue> {
         "profile",
         &Float64Array::from(m.profile.as_slice()).into(),
     )?;
+    set(&o, "edges_y_m", &numbers(&m.edges_y_m).into())?;
+    set(&o, "shoulder_width_m", &m.shoulder_width_m.into())?;
+    let zones = Array::new();
+    for z in &m.zones {
+        let zone: JsValue = Object::new().into();
+        set(&zone, "surface", &z.surface.into())?;
+        set(&zone, "from_y_m", &z.from_y_m.into())?;
+        set(&zone, "to_y_m", &z.to_y_m.into())?;
+        zones.push(&zone);
+    }
+    set(&o, "zones", &zones.into())?;
+    set(
+        &o,
+        "friction_scale",
+        &Float64Array::from(m.friction_scale.as_slice()).into(),
+    )?;
+    Ok(o)
+}
+
+/// The driver's inputs of a scenario (JSON text) at the times `times_s` (s from the edge; a
+/// run's `t_s` column), from the core's own histories: `{hand_wheel_deg: Float64Array | null,
+/// brake_demand: Float64Array | null}`, one value per time; `hand_wheel_deg` is null unless
+/// the steering is `driven`, `brake_demand` without a brake. Throws as [`run`] does.
+#[wasm_bindgen(js_name = controlHistory)]
+pub fn control_history(scenario_json: &str, times_s: &[f64]) -> Result<JsValue, JsValue> {
+    let h = native::control_history(scenario_json.as_bytes(), times_s).map_err(|e| js_error(&e))?;
+    let array = |v: &Option<Vec<f64>>| -> JsValue {
+        v.as_ref()
+            .map_or(JsValue::NULL, |v| Float64Array::from(v.as_slice()).into())
+    };
+    let o: JsValue = Object::new().into();
+    set(&o, "hand_wheel_deg", &array(&h.hand_wheel_deg))?;
+    set(&o, "brake_demand", &array(&h.brake_demand))?;
+    Ok(o)
+}
+
+/// The names the driver's and the ground's fields accept, from the core, and what it fills in
+/// for their optional fields: `{steering: [...], manoeuvres: [...], surfaces: [{name,
+/// friction_scale, rolling_resistance}], max_points, border_blend_m, hand_wheel: {delay_s},
+/// brake: {delay_s, rise_s, abs}}`.
+#[wasm_bindgen]
+pub fn choices() -> Result<JsValue, JsValue> {
+    let c = native::choices().map_err(|e| js_error(&e))?;
+    let names = |v: &[&'static str]| -> Array { v.iter().map(|&n| JsValue::from_str(n)).collect() };
+    let o: JsValue = Object::new().into();
+    set(&o, "steering", &names(&c.steering).into())?;
+    set(&o, "manoeuvres", &names(&c.manoeuvres).into())?;
+    let surfaces = Array::new();
+    for s in &c.surfaces {
+        let e: JsValue = Object::new().into();
+        set(&e, "name", &s.name.into())?;
+        set(&e, "friction_scale", &s.friction_scale.into())?;
+        set(&e, "rolling_resistance", &s.rolling_resistance.into())?;
+        surfaces.push(&e);
+    }
+    set(&o, "surfaces", &surfaces.into())?;
+    set(&o, "max_points", &(c.max_points as f64).into())?;
+    set(&o, "border_blend_m", &c.border_blend_m.into())?;
+    let hand_wheel: JsValue = Object::new().into();
+    set(&hand_wheel, "delay_s", &c.hand_wheel_delay_s.into())?;
+    set(&o, "hand_wheel", &hand_wheel)?;
+    let brake: JsValue = Object::new().into();
+    set(&brake, "delay_s", &c.brake_delay_s.into())?;
+    set(&brake, "rise_s", &c.brake_rise_s.into())?;
+    set(&brake, "abs", &c.brake_abs.into())?;
+    set(&o, "brake", &brake)?;
     Ok(o)
 }
 

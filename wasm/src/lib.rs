@@ -27,7 +27,15 @@
 //!                            verdict, steps, end_time_s, digest,   (as `errant run`)
 //!                            trajectory: Float64Array, trajectory_fields: [...],
 //!                            trajectory_stride: 9, samples: n}
-//! median(scenarioJson)   -> {breaks_y_m, barrier_y_m, rounding_m, profile: Float64Array}
+//! median(scenarioJson)   -> {breaks_y_m, barrier_y_m, rounding_m, profile: Float64Array,
+//!                            edges_y_m, shoulder_width_m, zones: [{surface, from_y_m, to_y_m}],
+//!                            friction_scale: Float64Array}
+//! controlHistory(scenarioJson, times_s: Float64Array)
+//!                        -> {hand_wheel_deg: Float64Array | null, brake_demand: Float64Array | null}
+//!                           the driver's inputs at those times, from the core's own histories
+//! choices()              -> {steering, manoeuvres, surfaces: [{name, friction_scale,
+//!                            rolling_resistance}], max_points, border_blend_m,
+//!                            hand_wheel: {delay_s}, brake: {delay_s, rise_s, abs}}
 //! paperTables()          -> {slopes, angles_deg, ..., table1: [...], table2: {mean_m, std_m}}
 //! studySummary(points)   -> {version, runs: [...], by_slope: [...]}   as `errant study --json`
 //! studyCases()           -> [{vehicle, slope, angle_deg, scenario}, ...]   the study's 36, in

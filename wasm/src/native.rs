@@ -3,9 +3,13 @@
 
 use errant_core::config::scenario::parse_scenario;
 use errant_core::config::write::{self, ScenarioJson, TRAJECTORY_CAPACITY};
+use errant_core::controls::{Manoeuvre, MAX_POINTS};
+use errant_core::math;
 use errant_core::run::{self, Sample, Trajectory};
+use errant_core::scenario::Steering;
 use errant_core::scenario::{ContactModel, Scenario};
 use errant_core::study;
+use errant_core::surface::{Surface, BORDER_BLEND_M};
 use errant_core::terrain::Terrain;
 use errant_core::Error;
 
@@ -101,26 +105,204 @@ pub struct MedianProfile {
     /// `[y0, z0, y1, z1, ...]`, m, from [`PROFILE_MARGIN_M`] beyond the far edge to as far
     /// beyond the entry edge, every [`PROFILE_STEP_M`]: the core's ground height.
     pub profile: Vec<f64>,
+    /// The edges of the median, m: entry (+W/2), far (-W/2). With a shoulder the slopes start
+    /// a shoulder's width inside them ([`MedianProfile::breaks_y_m`]'s first and last).
+    pub edges_y_m: [f64; 2],
+    /// Width of the paved shoulder inside each edge, m (0: none).
+    pub shoulder_width_m: f64,
+    /// The surfaces across the median, entry edge to far edge (decreasing y), each one named
+    /// zone between its two borders; the carriageway beyond the edges is `road`.
+    pub zones: Vec<Zone>,
+    /// The friction scale the tyre sees at each point of [`MedianProfile::profile`] (the
+    /// core's `Terrain::grip_at`, the borders' smoothing included), one per point.
+    pub friction_scale: Vec<f64>,
+}
+
+/// One surface zone across the median: `from_y_m` > `to_y_m`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Zone {
+    /// The surface's name (the core's `Surface::name`).
+    pub surface: &'static str,
+    /// The zone's border nearer the entry edge, m.
+    pub from_y_m: f64,
+    /// The zone's border nearer the far edge, m.
+    pub to_y_m: f64,
 }
 
 /// The median of a scenario (JSON text, as `errant run` reads it), from the core's terrain.
 pub fn median_profile(text: &[u8]) -> Result<MedianProfile, Error> {
     let scenario = parse_scenario(text)?;
-    let terrain = Terrain::new(&scenario.median)?;
+    // The run's own ground: the surfaces move the slope breaks inwards by the shoulder.
+    let terrain = Terrain::new(&scenario.median)?.with_surfaces(&scenario.surfaces)?;
     let from = terrain.far_edge_y_m() - PROFILE_MARGIN_M;
     let to = terrain.entry_edge_y_m() + PROFILE_MARGIN_M;
     let n = ((to - from) / PROFILE_STEP_M).ceil() as usize;
     let mut profile = Vec::with_capacity(2 * (n + 1));
+    let mut friction_scale = Vec::with_capacity(n + 1);
     for i in 0..=n {
         let y = (from + i as f64 * PROFILE_STEP_M).min(to);
         profile.push(y);
         profile.push(terrain.height_m(0.0, y));
+        friction_scale.push(terrain.grip_at(y).friction_scale);
     }
+    let surfaces = terrain.surfaces();
+    let (entry, far) = (terrain.entry_edge_y_m(), terrain.far_edge_y_m());
+    let s = surfaces.shoulder_width_m;
+    let median = Zone {
+        surface: surfaces.median.name(),
+        from_y_m: entry - s,
+        to_y_m: far + s,
+    };
+    let zones = if s > 0.0 {
+        let shoulder = surfaces.shoulder.name();
+        vec![
+            Zone {
+                surface: shoulder,
+                from_y_m: entry,
+                to_y_m: entry - s,
+            },
+            median,
+            Zone {
+                surface: shoulder,
+                from_y_m: far + s,
+                to_y_m: far,
+            },
+        ]
+    } else {
+        vec![median]
+    };
     Ok(MedianProfile {
         breaks_y_m: terrain.breaks_y_m(),
         barrier_y_m: terrain.barrier_y_m(),
         rounding_m: terrain.rounding_m(),
         profile,
+        edges_y_m: [entry, far],
+        shoulder_width_m: s,
+        zones,
+        friction_scale,
+    })
+}
+
+/// The driver's inputs of a scenario at given times (s from the edge), from the core's own
+/// histories (`HandWheel::profile_rad`, `Brake::profile`, `Profile::at`: what the model reads
+/// at each step).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlHistory {
+    /// The hand-wheel angle, deg (+ left), at each time; `None` unless the steering is
+    /// `driven` (then 0 throughout when no history is given, as the model holds it).
+    pub hand_wheel_deg: Option<Vec<f64>>,
+    /// The brake demand (fraction of the brake torque capacity) at each time; `None` without a
+    /// brake history.
+    pub brake_demand: Option<Vec<f64>>,
+}
+
+/// The driver's inputs of a scenario (JSON text) at `times_s`: errors as [`run_scenario`]'s.
+pub fn control_history(text: &[u8], times_s: &[f64]) -> Result<ControlHistory, Error> {
+    let scenario = parse_scenario(text)?;
+    let controls = &scenario.controls;
+    let hand_wheel_deg = if controls.steering == Steering::Driven {
+        let profile = controls.hand_wheel.map(|h| h.profile_rad());
+        Some(
+            times_s
+                .iter()
+                .map(|&t| profile.map_or(0.0, |p| math::rad_to_deg(p.at(t))))
+                .collect(),
+        )
+    } else {
+        None
+    };
+    let brake_demand = controls.brake.map(|b| {
+        let profile = b.profile();
+        times_s.iter().map(|&t| profile.at(t)).collect()
+    });
+    Ok(ControlHistory {
+        hand_wheel_deg,
+        brake_demand,
+    })
+}
+
+/// A surface as the page lists it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceChoice {
+    /// Its JSON name.
+    pub name: &'static str,
+    /// The scale of the tyre's peak friction.
+    pub friction_scale: f64,
+    /// The rolling-resistance coefficient added.
+    pub rolling_resistance: f64,
+}
+
+/// The names the scenario's driver and ground fields accept, from the core, with the values
+/// the core fills in for the optional ones.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Choices {
+    /// `controls.steering`'s names.
+    pub steering: Vec<&'static str>,
+    /// `controls.hand_wheel.manoeuvre`'s names.
+    pub manoeuvres: Vec<&'static str>,
+    /// `median.shoulder`'s and `median.surface`'s names, in the core's order, with their grip.
+    pub surfaces: Vec<SurfaceChoice>,
+    /// Most points of a history.
+    pub max_points: usize,
+    /// Length over which a border between two surfaces is smoothed, m.
+    pub border_blend_m: f64,
+    /// A manoeuvre's `delay_s` when none is given, s.
+    pub hand_wheel_delay_s: f64,
+    /// A brake ramp's `delay_s` when none is given, s.
+    pub brake_delay_s: f64,
+    /// A brake ramp's `rise_s` when none is given, s.
+    pub brake_rise_s: f64,
+    /// `controls.brake.abs` when not given.
+    pub brake_abs: bool,
+}
+
+/// The names in one of the core's `ACCEPTED` lists, each checked to read back as itself.
+fn accepted<T>(
+    list: &'static str,
+    from_name: impl Fn(&str) -> Option<T>,
+    name: impl Fn(T) -> &'static str,
+) -> Vec<&'static str> {
+    list.split(", ")
+        .filter(|n| from_name(n).map(&name) == Some(*n))
+        .collect()
+}
+
+/// The accepted names and the optional fields' defaults, read from the core (the defaults by
+/// parsing a history with only its required fields).
+pub fn choices() -> Result<Choices, Error> {
+    let driven = parse_scenario(
+        br#"{"controls": {"hand_wheel": {"manoeuvre": "steer_back", "angle_deg": 0, "rate_degps": 1000},
+             "brake": {"demand": 0}}}"#,
+    )?;
+    let (hand_wheel, brake) = match (driven.controls.hand_wheel, driven.controls.brake) {
+        (Some(h), Some(b)) => (h, b),
+        _ => {
+            return Err(Error::Inconsistent {
+                field: "controls",
+                reason: "the core dropped a history it was given",
+            })
+        }
+    };
+    Ok(Choices {
+        steering: accepted(Steering::ACCEPTED, Steering::from_name, Steering::name),
+        manoeuvres: accepted(Manoeuvre::ACCEPTED, Manoeuvre::from_name, Manoeuvre::name),
+        surfaces: Surface::ALL
+            .iter()
+            .map(|&s| {
+                let g = s.grip();
+                SurfaceChoice {
+                    name: s.name(),
+                    friction_scale: g.friction_scale,
+                    rolling_resistance: g.rolling_resistance,
+                }
+            })
+            .collect(),
+        max_points: MAX_POINTS,
+        border_blend_m: BORDER_BLEND_M,
+        hand_wheel_delay_s: hand_wheel.delay_s,
+        brake_delay_s: brake.delay_s,
+        brake_rise_s: brake.rise_s,
+        brake_abs: brake.abs,
     })
 }
 

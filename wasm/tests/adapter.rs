@@ -108,3 +108,188 @@ fn the_defaults_are_the_empty_scenario_as_understood() {
     assert_eq!(read, parse_scenario(b"{}").expect("the empty scenario"));
     assert_eq!(read, Scenario::paper_default());
 }
+
+/// `a` and `b` within `tol`.
+fn near(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+#[test]
+fn the_control_history_is_the_manoeuvres_points_at_the_times_asked() {
+    // A steer-back of 90 deg at 300 deg/s from 0.3 s: 0 until 0.3 s, 90 deg from 0.6 s, linear
+    // between; a brake ramp to 0.8 from 0.5 s over the core's default rise (0.2 s).
+    let text = br#"{"controls": {"hand_wheel": {"manoeuvre": "steer_back", "angle_deg": 90,
+        "rate_degps": 300, "delay_s": 0.3}, "brake": {"demand": 0.8, "delay_s": 0.5}}}"#;
+    let times = [0.0, 0.3, 0.45, 0.6, 2.0, 0.5, 0.6, 0.7, 5.0];
+    let h = errant_wasm::native::control_history(text, &times).expect("valid");
+    let wheel = h
+        .hand_wheel_deg
+        .expect("driven steering: the hand wheel's history");
+    let brake = h.brake_demand.expect("a brake history");
+    assert_eq!((wheel.len(), brake.len()), (times.len(), times.len()));
+    let want_wheel = [0.0, 0.0, 45.0, 90.0, 90.0];
+    for (k, (&got, want)) in wheel.iter().zip(want_wheel).enumerate() {
+        assert!(
+            near(got, want, 1e-9),
+            "t = {} s: {got} deg, not {want}",
+            times[k]
+        );
+    }
+    // At 0, 0.5 (the delay), 0.6 (half the rise), 0.7 (the rise's end) and 5 s.
+    let want_brake = [(0, 0.0), (5, 0.0), (6, 0.4), (7, 0.8), (8, 0.8)];
+    for (k, want) in want_brake {
+        assert!(
+            near(brake[k], want, 1e-12),
+            "t = {} s: {}",
+            times[k],
+            brake[k]
+        );
+    }
+
+    // Points, held before the first and after the last; an over-correction through -A.
+    let text = br#"{"controls": {"hand_wheel": {"times_s": [1, 2], "angles_deg": [0, -30]},
+        "brake": {"times_s": [0, 1], "demands": [0.2, 1], "abs": true}}}"#;
+    let h = errant_wasm::native::control_history(text, &[0.0, 1.5, 3.0]).expect("valid");
+    // The model's angle is in rad: back in deg to within rounding.
+    let got = h.hand_wheel_deg.expect("driven");
+    for (g, w) in got.iter().zip([0.0, -15.0, -30.0]) {
+        assert!(near(*g, w, 1e-9), "{got:?}");
+    }
+    assert_eq!(h.brake_demand.expect("braked"), [0.2, 1.0, 1.0]);
+    let text = br#"{"controls": {"hand_wheel": {"manoeuvre": "over_correction", "angle_deg": 60,
+        "rate_degps": 120, "hold_s": 1}}}"#;
+    // (0, 0), (0.5, 60), (1.5, 60), (2.5, -60).
+    let h = errant_wasm::native::control_history(text, &[0.25, 1.0, 2.0, 2.5, 9.0]).expect("valid");
+    let got = h.hand_wheel_deg.expect("driven");
+    for (g, w) in got.iter().zip([30.0, 60.0, 0.0, -60.0, -60.0]) {
+        assert!(near(*g, w, 1e-9), "{got:?}");
+    }
+    assert_eq!(h.brake_demand, None);
+}
+
+#[test]
+fn no_input_has_no_history_and_a_driven_wheel_without_one_is_held_at_zero() {
+    let h = errant_wasm::native::control_history(b"{}", &[0.0, 1.0]).expect("valid");
+    assert_eq!((h.hand_wheel_deg, h.brake_demand), (None, None));
+    let h = errant_wasm::native::control_history(br#"{"controls": {"steering": "held"}}"#, &[0.0])
+        .expect("valid");
+    assert_eq!(h.hand_wheel_deg, None);
+    let h = errant_wasm::native::control_history(
+        br#"{"controls": {"steering": "driven"}}"#,
+        &[0.0, 3.0],
+    )
+    .expect("valid");
+    assert_eq!(h.hand_wheel_deg, Some(vec![0.0, 0.0]));
+}
+
+#[test]
+fn a_bad_history_is_the_cores_error_with_its_field() {
+    let bad = [
+        (
+            &br#"{"controls": {"hand_wheel": {"manoeuvre": "steer_back", "angle_deg": 90, "rate_degps": 0}}}"#[..],
+            "controls.hand_wheel.rate_degps",
+        ),
+        (
+            br#"{"controls": {"hand_wheel": {"manoeuvre": "steer_back", "rate_degps": 100}}}"#,
+            "controls.hand_wheel.angle_deg",
+        ),
+        (
+            br#"{"controls": {"brake": {"demand": 1.5}}}"#,
+            "controls.brake.demand",
+        ),
+        (
+            br#"{"controls": {"brake": {"times_s": [1, 0.5], "demands": [0, 1]}}}"#,
+            "controls.brake.times_s",
+        ),
+        (
+            br#"{"median": {"shoulder_width_m": 0.2}}"#,
+            "median.shoulder_width_m",
+        ),
+        (br#"{"median": {"surface": "ice"}}"#, "median.surface"),
+    ];
+    for (text, field) in bad {
+        let err = errant_wasm::native::control_history(text, &[0.0]).expect_err(field);
+        assert_eq!(err.field(), field, "{err}");
+        let err = median_profile(text).expect_err(field);
+        assert_eq!(err.field(), field, "{err}");
+    }
+}
+
+#[test]
+fn the_median_with_a_shoulder_starts_its_slopes_inside_the_edges_and_names_its_zones() {
+    let m = median_profile(
+        br#"{"median": {"slope": 4, "shoulder_width_m": 2, "shoulder": "paved_wet", "surface": "turf_wet"}}"#,
+    )
+    .expect("fits: 22.86 - 4 - 8 * 1.905 leaves a bottom");
+    let half = 22.86 / 2.0;
+    assert_eq!(m.edges_y_m, [half, -half]);
+    assert_eq!(m.shoulder_width_m, 2.0);
+    let [entry_hinge, entry_toe, far_toe, far_hinge] = m.breaks_y_m;
+    assert!(near(entry_hinge, half - 2.0, 1e-12) && near(far_hinge, -half + 2.0, 1e-12));
+    assert!(near(entry_toe, half - 2.0 - 4.0 * 1.905, 1e-9) && near(far_toe, -entry_toe, 1e-9));
+    let names: Vec<_> = m.zones.iter().map(|z| z.surface).collect();
+    assert_eq!(names, ["paved_wet", "turf_wet", "paved_wet"]);
+    // Contiguous from the entry edge to the far edge.
+    assert_eq!(m.zones[0].from_y_m, half);
+    assert_eq!(m.zones[2].to_y_m, -half);
+    for w in m.zones.windows(2) {
+        assert_eq!(w[0].to_y_m, w[1].from_y_m);
+    }
+    // The ground is flat on the shoulder and starts down at the hinge.
+    let height = |y: f64| {
+        let k = m
+            .profile
+            .chunks_exact(2)
+            .position(|p| near(p[0], y, 0.026))
+            .expect("a profile point there");
+        (m.profile[2 * k + 1], m.friction_scale[k])
+    };
+    assert_eq!(height(half - 0.3).0, 0.0);
+    assert!(height(half - 2.0 - 1.5).0 < -0.2);
+    // The friction scales (docs/model.md section 9): the road beyond the edges, the wet
+    // shoulder, the wet turf, away from the borders' 0.5 m blends.
+    assert_eq!(m.friction_scale.len(), m.profile.len() / 2);
+    assert_eq!(height(half + 1.0).1, 1.0);
+    assert_eq!(height(half - 1.0).1, 0.75);
+    assert_eq!(height(0.0).1, 0.31);
+    assert_eq!(height(-half + 1.0).1, 0.75);
+}
+
+#[test]
+fn the_default_median_is_one_road_zone_and_its_breaks_are_the_edges() {
+    let m = median_profile(b"{}").expect("the paper's median");
+    assert_eq!(m.shoulder_width_m, 0.0);
+    assert_eq!([m.breaks_y_m[0], m.breaks_y_m[3]], m.edges_y_m);
+    assert_eq!(m.zones.len(), 1);
+    assert_eq!(m.zones[0].surface, "road");
+    assert!(m.friction_scale.iter().all(|&f| f == 1.0));
+}
+
+#[test]
+fn the_choices_are_the_cores_names_and_defaults() {
+    use errant_core::config::scenario::DEFAULT_BRAKE_RISE_S;
+    use errant_core::controls::{Manoeuvre, MAX_POINTS};
+    use errant_core::scenario::Steering;
+    use errant_core::surface::{Surface, BORDER_BLEND_M};
+    let c = errant_wasm::native::choices().expect("the core's names");
+    // Every name of each ACCEPTED list, none dropped, each reading back as itself.
+    assert_eq!(c.steering.len(), Steering::ACCEPTED.split(", ").count());
+    assert_eq!(c.steering, ["free", "held", "driven"]);
+    assert_eq!(c.manoeuvres.len(), Manoeuvre::ACCEPTED.split(", ").count());
+    for m in &c.manoeuvres {
+        assert_eq!(Manoeuvre::from_name(m).map(Manoeuvre::name), Some(*m));
+    }
+    let names: Vec<_> = c.surfaces.iter().map(|s| s.name).collect();
+    let core: Vec<_> = Surface::ALL.iter().map(|s| s.name()).collect();
+    assert_eq!(names, core);
+    for (s, surface) in c.surfaces.iter().zip(Surface::ALL) {
+        assert_eq!(s.friction_scale, surface.grip().friction_scale);
+        assert_eq!(s.rolling_resistance, surface.grip().rolling_resistance);
+    }
+    assert_eq!(
+        (c.max_points, c.border_blend_m),
+        (MAX_POINTS, BORDER_BLEND_M)
+    );
+    assert_eq!((c.hand_wheel_delay_s, c.brake_delay_s), (0.0, 0.0));
+    assert_eq!((c.brake_rise_s, c.brake_abs), (DEFAULT_BRAKE_RISE_S, false));
+}
