@@ -1,10 +1,10 @@
 // The page: the controls, the current run, the paper's study, the views. The simulator runs in
 // workers (js/engine.js); the figures are in js/plots.js.
 import { Engine, ErrantError, Track, runStudy } from './js/engine.js';
-import { readForm, fillFromUrl, toQuery, convertBoxes, labelUnits, showErrors, units, applyDefaults } from './js/scenario.js';
+import { readForm, fillFromUrl, toQuery, convertBoxes, labelUnits, showErrors, units, applyDefaults, updateVisibility } from './js/scenario.js';
 import { display } from './js/units.js';
 import { need, fmt, metric, contactTime, verdictOf as verdictIn, table2Rows, trajectoryCsv } from './js/data.js';
-import { vehicleParam, GROUPS, userMessage } from './js/labels.js';
+import { vehicleParam, GROUPS, userMessage, STEERING_LABELS, MANOEUVRE_LABELS, SURFACE_LABELS, DRIVER_PRESETS, nameLabel, formatPairs } from './js/labels.js';
 import * as plots from './js/plots.js';
 
 /** An element of index.html by id (the DOM is not typed further here; the adapter's data is). */
@@ -114,15 +114,24 @@ function told(/** @type {{field: string, message: string}} */ e) {
  */
 async function allErrors(scenario, given, first) {
   const preset = scenario.vehicle?.preset;
-  const checks = Object.keys(given)
-    .filter((path) => typeof given[path] === 'number')
-    .map(async (path) => {
-      const one = {};
-      if (preset !== undefined) one.vehicle = { preset };
-      let o = one;
-      const keys = path.split('.');
-      for (const k of keys.slice(0, -1)) o = o[k] ??= {};
-      o[keys[keys.length - 1]] = given[path];
+  // A field checked alone, except those that mean something only with their neighbours: the
+  // driver's histories (checked once, the whole `controls`) and the shoulder (with the median's
+  // geometry, which it must fit).
+  const alone = Object.keys(given).filter((path) => typeof given[path] === 'number' && !path.startsWith('controls.') && path !== 'median.shoulder_width_m');
+  /** @type {object[]} */
+  const trials = alone.map((path) => {
+    const one = {};
+    if (preset !== undefined) one.vehicle = { preset };
+    let o = one;
+    const keys = path.split('.');
+    for (const k of keys.slice(0, -1)) o = o[k] ??= {};
+    o[keys[keys.length - 1]] = given[path];
+    return one;
+  });
+  if (scenario.controls) trials.push({ controls: scenario.controls });
+  if ('median.shoulder_width_m' in given) trials.push({ median: scenario.median });
+  const checks = trials
+    .map(async (one) => {
       try {
         await state.engine.median(one);
         return null;
@@ -168,9 +177,13 @@ async function runCurrent() {
       state.engine.median(scenario),
     ]);
     if (request !== state.request) return; // a newer request is on its way
+    const track = new Track(value);
+    // The driver's inputs at the trajectory's times, from the core's own histories.
+    const controls = await state.engine.controlHistory(scenario, track.col('t_s'));
+    if (request !== state.request) return;
     showErrors(form, [], general);
     markStale(false);
-    state.current = { key: 'current', label: 'this run', result: value, track: new Track(value), ms, scenario };
+    state.current = { key: 'current', label: 'this run', result: value, track, ms, scenario, controls };
     // A new run from the form is what the figures show (a study run chosen before gives way).
     state.selectedKey = 'current';
     state.median = median;
@@ -267,8 +280,8 @@ function describePlots(run, uu, onPaperMedian) {
   const name = run.key === 'current' ? 'this run' : run.label;
   const said = {
     plan: `Plan view of ${name}: ${v.text}.${state.study ? (onPaperMedian ? ` With the paper's ${state.study.length} study paths.` : " The study's paths are hidden: this median is not the paper's.") : ''}`,
-    section: `Cross-section of the median with the CG path of ${name}.`,
-    history: `Time histories of ${name} (speed, heading, roll, lateral position)${t === null ? '' : `, first barrier contact at ${fmt(t, 2)} s`}.`,
+    section: `Cross-section of the median with the CG path of ${name}${state.median && plots.hasSurfaces(state.median) ? `, and its surfaces: ${need(state.median, 'zones', 'median').map((z) => nameLabel(SURFACE_LABELS, z.surface, 'median.zones')).join(', ')}` : ''}.`,
+    history: `Time histories of ${name} (speed, heading, roll, lateral position${run.controls?.hand_wheel_deg ? ', hand-wheel angle' : ''}${run.controls?.brake_demand ? ', brake demand' : ''})${t === null ? '' : `, first barrier contact at ${fmt(t, 2)} s`}.`,
     'play-plan': `Playback, plan view of ${name}.`,
     'play-section': `Playback, section of ${name}.`,
     'table2-chart': "Table 2 as bars: the paper's means beside errant's under full contact and under the paper's reading.",
@@ -295,7 +308,7 @@ function drawSelected(run, uu) {
   const median = run.key === 'current' ? state.median : run.median ?? null;
   const draw = (m) => {
     plots.drawSection($('section'), { median: m, run, u: uu });
-    plots.drawHistories($('history'), { run, u: uu });
+    plots.drawHistories($('history'), { run, u: uu, controls: run.controls ?? null });
     stopPlayback();
     state.playback = plots.playback($('play-plan'), $('play-section'), { run, median: m, u: uu });
     showTime(Number($('time').value) / 1000);
@@ -451,7 +464,30 @@ function scenarioLine(run, uu) {
   const speed = uu.speedLabel === 'mph' ? `${fmt(kmh / 1.609344, 1)} mph` : `${fmt(kmh, 1)} km/h`;
   const slopes = m.slope === m.far_slope ? `1:${m.slope} both sides` : `1:${m.slope} entry, 1:${m.far_slope} far side`;
   const contact = sc.post.contact === 'paper' ? "the paper's reading" : 'full barrier contact';
-  return `${run.key === 'current' ? 'This run' : 'Study run'}: ${presetLabel(sc.vehicle.preset)}; median ${fmt(uu.len(m.width_m), 2)} × ${fmt(uu.len(m.depth_m), 2)} ${uu.lengthLabel} deep, ${slopes}; ${speed} at ${e.angle_deg}°, steering ${sc.controls.steering === 'held' ? 'held straight' : 'let go'}; μ ${sc.impact.impulse_ratio}, e ${sc.impact.restitution ?? 'Eq. 19'}; ${contact}.`;
+  return `${run.key === 'current' ? 'This run' : 'Study run'}: ${presetLabel(sc.vehicle.preset)}; median ${fmt(uu.len(m.width_m), 2)} × ${fmt(uu.len(m.depth_m), 2)} ${uu.lengthLabel} deep, ${slopes}${groundWords(sc, uu)}; ${speed} at ${e.angle_deg}°, ${driverWords(sc)}; μ ${sc.impact.impulse_ratio}, e ${sc.impact.restitution ?? 'Eq. 19'}; ${contact}.`;
+}
+
+/** The driver's inputs in words (the scenario as the core echoes it). */
+function driverWords(/** @type {import('./js/types.js').Scenario} */ sc) {
+  const c = sc.controls;
+  let steer = `steering ${nameLabel(STEERING_LABELS, c.steering, 'controls.steering').replace(/ \(.*\)$/, '')}`;
+  const h = c.hand_wheel;
+  if (h) {
+    steer = h.manoeuvre === 'points'
+      ? `hand wheel ${formatPairs(h.times_s, h.angles_deg)} (s:deg)`
+      : `${nameLabel(MANOEUVRE_LABELS, h.manoeuvre, 'controls.hand_wheel.manoeuvre')} ${h.angle_deg}° at ${h.rate_degps}°/s after ${h.delay_s} s${h.hold_s === undefined ? '' : `, held ${h.hold_s} s`}`;
+  }
+  const b = c.brake;
+  const brake = !b ? '' : `, brake ${b.times_s ? `${formatPairs(b.times_s, b.demands)} (s:demand)` : `${b.demand} of capacity after ${b.delay_s} s over ${b.rise_s} s`}${b.abs ? ' with ABS' : ''}`;
+  return `${steer}${brake}`;
+}
+
+/** The median's surfaces in words, '' for the default (the road's friction everywhere). */
+function groundWords(/** @type {import('./js/types.js').Scenario} */ sc, uu) {
+  const m = sc.median;
+  const shoulder = m.shoulder_width_m > 0 ? `; ${fmt(uu.len(m.shoulder_width_m), 2)} ${uu.lengthLabel} shoulder ${nameLabel(SURFACE_LABELS, m.shoulder, 'median.shoulder')}` : '';
+  const surface = m.surface !== 'road' || shoulder ? `; slopes ${nameLabel(SURFACE_LABELS, m.surface, 'median.surface')}` : '';
+  return `${shoulder}${surface}`;
 }
 
 function select(key) {
@@ -560,10 +596,42 @@ function studyCsv() {
 
 // ---------------------------------------------------------------- set-up
 
+/** The core's names in the order of their words' table (each name must have words). */
+function ordered(/** @type {string[]} */ names, /** @type {Record<string, string>} */ table, /** @type {string} */ what) {
+  for (const n of names) nameLabel(table, n, what);
+  return Object.keys(table).filter((k) => names.includes(k));
+}
+
 function buildControls(info) {
   const select = form.querySelector('[data-path="vehicle.preset"]');
   select.innerHTML = info.presets.map((p) => `<option value="${p.name}">${p.label}</option>`).join('');
-  applyDefaults(form, need(info, 'defaults', 'info'));
+  // The driver's and the ground's choices: the core's names (`choices()`), in words.
+  const c = need(info, 'choices', 'info');
+  $('steering-radios').innerHTML = ordered(need(c, 'steering', 'choices'), STEERING_LABELS, 'controls.steering')
+    .map((n) => `<label><input type="radio" name="steering" value="${n}" data-path="controls.steering"> ${STEERING_LABELS[n]}</label>`).join('');
+  form.querySelector('[data-path="controls.hand_wheel.manoeuvre"]').innerHTML = ordered(need(c, 'manoeuvres', 'choices'), MANOEUVRE_LABELS, 'controls.hand_wheel.manoeuvre')
+    .map((n) => `<option value="${n}">${MANOEUVRE_LABELS[n]}</option>`).join('');
+  const surfaces = need(c, 'surfaces', 'choices')
+    .map((sf) => `<option value="${sf.name}">${nameLabel(SURFACE_LABELS, sf.name, 'median.surface')} (μ × ${sf.friction_scale}${sf.rolling_resistance ? `, rolling + ${sf.rolling_resistance}` : ''})</option>`).join('');
+  for (const path of ['median.shoulder', 'median.surface']) form.querySelector(`[data-path="${path}"]`).innerHTML = surfaces;
+  for (const el of document.querySelectorAll('.max-points')) el.textContent = String(need(c, 'max_points', 'choices'));
+  for (const el of document.querySelectorAll('.border-blend')) el.textContent = String(need(c, 'border_blend_m', 'choices'));
+  $('driver-preset').innerHTML += DRIVER_PRESETS.map((p) => `<option value="${p.id}">${p.label}</option>`).join('');
+  const hw = need(c, 'hand_wheel', 'choices');
+  const br = need(c, 'brake', 'choices');
+  applyDefaults(form, need(info, 'defaults', 'info'), {
+    'controls.hand_wheel.manoeuvre': ordered(c.manoeuvres, MANOEUVRE_LABELS, 'controls.hand_wheel.manoeuvre')[0],
+    'controls.hand_wheel.angle_deg': null,
+    'controls.hand_wheel.rate_degps': null,
+    'controls.hand_wheel.delay_s': need(hw, 'delay_s', 'choices.hand_wheel'),
+    'controls.hand_wheel.hold_s': null,
+    'controls.hand_wheel.times_s': null,
+    'controls.brake.demand': null,
+    'controls.brake.delay_s': need(br, 'delay_s', 'choices.brake'),
+    'controls.brake.rise_s': need(br, 'rise_s', 'choices.brake'),
+    'controls.brake.times_s': null,
+    'controls.brake.abs': need(br, 'abs', 'choices.brake'),
+  });
   // The parameters by group, each with a readable label and its unit (SI), the raw name and the
   // accepted range in its tooltip.
   const esc = (/** @type {string} */ t) => t.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
@@ -623,8 +691,18 @@ function wire() {
     if (e.target.type === 'text') soon();
   });
   let system = units(form);
+  $('driver-preset').addEventListener('change', (e) => {
+    e.stopPropagation();
+    const preset = DRIVER_PRESETS.find((p) => p.id === e.target.value);
+    e.target.value = '';
+    if (!preset) return;
+    applyDriverPreset(preset);
+    clearTimeout(timer);
+    runCurrent();
+  });
   form.addEventListener('change', (e) => {
     const el = e.target;
+    updateVisibility(form);
     if (el.name === 'units') {
       const next = units(form);
       convertBoxes(form, system, next);
@@ -691,6 +769,20 @@ function wire() {
   $('export-study').addEventListener('click', () => download('errant-study.csv', 'text/csv', studyCsv()));
 }
 
+/** Sets the driver's fields to a preset's (labels.js `DRIVER_PRESETS`), every other one to its default. */
+function applyDriverPreset(preset) {
+  const driver = $('driver');
+  for (const el of driver.querySelectorAll('[data-path], [data-switch]')) {
+    const key = el.dataset.path ?? el.dataset.switch;
+    const v = preset.fields[key];
+    if (el.type === 'radio') el.checked = v !== undefined ? el.value === v : el.value === el.dataset.default;
+    else if (el.type === 'checkbox') el.checked = v !== undefined ? v === true : el.dataset.default === 'true';
+    else if (el.tagName === 'SELECT') el.value = v !== undefined ? String(v) : el.dataset.default ?? el.options[0].value;
+    else el.value = v !== undefined ? String(v) : '';
+  }
+  updateVisibility(form);
+}
+
 function wirePlanClicks() {
   // Plotly adds `.on` to the div once it has drawn it.
   $('plan').on('plotly_click', (ev) => {
@@ -725,6 +817,7 @@ async function main() {
   stats.wasmReadyMs = performance.now();
   buildControls(state.info);
   fillFromUrl(form, location.search);
+  updateVisibility(form);
   labelUnits(form, units(form));
   showPresetValues();
   wire();

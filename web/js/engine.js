@@ -45,7 +45,7 @@ export class Engine {
    * One call of an adapter export on a free worker (`op`: see worker.js).
    *
    * @param {string} op
-   * @param {string} [arg]
+   * @param {string | {json: string, times: Float64Array}} [arg]
    * @param {{urgent?: boolean}} [options]
    * @returns {Promise<{value: any, ms: number}>}
    */
@@ -107,6 +107,19 @@ export class Engine {
    */
   async median(scenario) {
     return (await this.call('median', JSON.stringify(scenario), { urgent: true })).value;
+  }
+
+  /**
+   * The driver's inputs of a scenario at the times `times` (a run's `t_s`), from the core's own
+   * histories (`controlHistory`): the hand-wheel angle (deg) and the brake demand, each null
+   * when the scenario has none.
+   *
+   * @param {object} scenario
+   * @param {number[]} times
+   * @returns {Promise<import('./types.js').ControlHistory>}
+   */
+  async controlHistory(scenario, times) {
+    return (await this.call('controlHistory', /** @type {any} */ ({ json: JSON.stringify(scenario), times: Float64Array.from(times) }), { urgent: true })).value;
   }
 
   /**

@@ -91,3 +91,108 @@ export function userMessage(field, message, system, typed) {
   const rest = message.replace(/^[a-z_.\d]+(: | = )/, '');
   return `${field.label}: ${rest}`;
 }
+
+/**
+ * Words for the core's names of the driver's and the ground's fields (`choices()`), keyed by
+ * the core's name; the node test checks that every name the core accepts has its words here.
+ */
+export const STEERING_LABELS = {
+  free: 'let go',
+  held: 'held straight',
+  driven: 'driven (a hand-wheel history)',
+};
+
+/** The manoeuvres (`controls.hand_wheel.manoeuvre`). */
+export const MANOEUVRE_LABELS = {
+  steer_back: 'steer back towards the road',
+  over_correction: 'steer back, then over-correct',
+  points: 'points (t:angle)',
+};
+
+/** The surfaces (`median.shoulder`, `median.surface`). */
+export const SURFACE_LABELS = {
+  road: 'the road’s own (the tyre data’s asphalt)',
+  paved_dry: 'paved, dry',
+  paved_wet: 'paved, wet',
+  turf_dry: 'mown turf, dry',
+  turf_wet: 'mown turf, wet',
+  soil: 'bare soil',
+};
+
+/**
+ * A core name's words from one of the tables above; a name without words throws (so a name
+ * added to the core shows up as an error, not as a raw name).
+ *
+ * @param {Record<string, string>} table
+ * @param {string} name
+ * @param {string} what  the field, for the message
+ */
+export function nameLabel(table, name, what) {
+  if (!Object.prototype.hasOwnProperty.call(table, name)) throw new Error(`${what}: no words for the core's name ${name}`);
+  return table[name];
+}
+
+/**
+ * Presets of the driver's inputs: the form's fields (paths as in the scenario; `brake` the
+ * brake's kind) each sets; every other driver field is cleared. The browser test runs each.
+ */
+export const DRIVER_PRESETS = [
+  { id: 'released', label: 'hands off, no brake (the paper’s)', fields: { 'controls.steering': 'free', brake: 'none' } },
+  {
+    id: 'steer-back',
+    label: 'steer back 90° at 300°/s, 0.5 s after the edge',
+    fields: { 'controls.steering': 'driven', 'controls.hand_wheel.manoeuvre': 'steer_back', 'controls.hand_wheel.angle_deg': 90, 'controls.hand_wheel.rate_degps': 300, 'controls.hand_wheel.delay_s': 0.5, brake: 'none' },
+  },
+  {
+    id: 'over-correction',
+    label: 'over-correct: 90° back at 300°/s after 0.5 s, held 0.5 s, then to −90°',
+    fields: { 'controls.steering': 'driven', 'controls.hand_wheel.manoeuvre': 'over_correction', 'controls.hand_wheel.angle_deg': 90, 'controls.hand_wheel.rate_degps': 300, 'controls.hand_wheel.delay_s': 0.5, 'controls.hand_wheel.hold_s': 0.5, brake: 'none' },
+  },
+  {
+    id: 'brake-locked',
+    label: 'brake fully 0.5 s after the edge, no ABS (the wheels lock), steering held',
+    fields: { 'controls.steering': 'held', brake: 'ramp', 'controls.brake.demand': 1, 'controls.brake.delay_s': 0.5 },
+  },
+  {
+    id: 'brake-abs',
+    label: 'brake fully 0.5 s after the edge with ABS, steering held',
+    fields: { 'controls.steering': 'held', brake: 'ramp', 'controls.brake.demand': 1, 'controls.brake.delay_s': 0.5, 'controls.brake.abs': true },
+  },
+  {
+    id: 'steer-back-abs',
+    label: 'steer back 90° and brake with ABS, both 0.5 s after the edge',
+    fields: { 'controls.steering': 'driven', 'controls.hand_wheel.manoeuvre': 'steer_back', 'controls.hand_wheel.angle_deg': 90, 'controls.hand_wheel.rate_degps': 300, 'controls.hand_wheel.delay_s': 0.5, brake: 'ramp', 'controls.brake.demand': 1, 'controls.brake.delay_s': 0.5, 'controls.brake.abs': true },
+  },
+];
+
+/**
+ * "t:v" pairs ("0.5:0, 0.8:90") as `{times, values}`, or `null` when the text is not such
+ * pairs (blank: empty arrays).
+ *
+ * @param {string} text
+ * @returns {{times: number[], values: number[]} | null}
+ */
+export function parsePairs(text) {
+  const times = [];
+  const values = [];
+  const parts = text.split(/[,;]/).map((p) => p.trim()).filter((p) => p !== '');
+  for (const p of parts) {
+    const m = /^(\S+?)\s*:\s*(\S+)$/.exec(p);
+    if (!m) return null;
+    const [t, v] = [Number(m[1]), Number(m[2])];
+    if (!Number.isFinite(t) || !Number.isFinite(v)) return null;
+    times.push(t);
+    values.push(v);
+  }
+  return { times, values };
+}
+
+/**
+ * Arrays of times and values as the "t:v" text of a points box.
+ *
+ * @param {number[]} times
+ * @param {number[]} values
+ */
+export function formatPairs(times, values) {
+  return times.map((t, i) => `${t}:${values[i]}`).join(', ');
+}

@@ -196,9 +196,15 @@ export function drawPlan(div, { onPaperMedian, paperWidth, selected, median, stu
     if (label) annotations.push({ xref: 'paper', x: right ? 0.995 : 0.005, xanchor: right ? 'right' : 'left', y: L(y), yanchor: right ? 'top' : 'bottom', text: label, showarrow: false, bgcolor: 'rgba(255,255,255,0.7)', font: { size: 10, color: '#444' } });
   };
   if (median) {
-    const [entryEdge, entryToe, farToe, farEdge] = need(median, 'breaks_y_m', 'median');
+    const [entryHinge, entryToe, farToe, farHinge] = need(median, 'breaks_y_m', 'median');
+    const [entryEdge, farEdge] = need(median, 'edges_y_m', 'median');
     hline(entryEdge, { color: '#999', width: 2 }, 'entry edge (own traffic)');
     hline(farEdge, { color: '#999', width: 2 }, 'far edge (opposing traffic)');
+    // With a paved shoulder the slopes start inside the edges.
+    if (need(median, 'shoulder_width_m', 'median') > 0) {
+      hline(entryHinge, { color: '#999', width: 1, dash: 'dash' }, 'shoulder ends, slope starts');
+      hline(farHinge, { color: '#999', width: 1, dash: 'dash' }, null);
+    }
     hline(entryToe, { color: GROUND, width: 1, dash: 'dot' }, entryToe !== farToe ? 'toe of the entry slope' : 'bottom');
     if (farToe !== entryToe) hline(farToe, { color: GROUND, width: 1, dash: 'dot' }, null);
     const barrier = need(median, 'barrier_y_m', 'median');
@@ -248,12 +254,58 @@ function profileXY(median, u) {
   return { y, z };
 }
 
+/** Colours of the surfaces in the cross-section, by the core's name (grey for one it adds). */
+const SURFACE_COLOURS = { road: '#6b6b6b', paved_dry: '#6b6b6b', paved_wet: '#3f5a7a', turf_dry: '#7fae4a', turf_wet: '#3f7f3a', soil: '#8c6d46' };
+
+/** Whether a median has other surfaces than the road's (a shoulder, or turf or soil). */
+export function hasSurfaces(median) {
+  const zones = need(median, 'zones', 'median');
+  return need(median, 'shoulder_width_m', 'median') > 0 || zones.some((z) => need(z, 'surface', 'median.zones') !== 'road');
+}
+
+/** The surfaces' zones as thick bands along the ground, each named with its friction scale. */
+function zoneTraces(median, u) {
+  const p = need(median, 'profile', 'median');
+  const scale = need(median, 'friction_scale', 'median');
+  const traces = [];
+  const named = new Set();
+  for (const [k, zone] of need(median, 'zones', 'median').entries()) {
+    const name = need(zone, 'surface', 'median.zones');
+    const [hi, lo] = [need(zone, 'from_y_m', 'median.zones'), need(zone, 'to_y_m', 'median.zones')];
+    const y = [];
+    const z = [];
+    const f = [];
+    for (let i = 0; i < p.length; i += 2) {
+      if (p[i] <= hi + 1e-9 && p[i] >= lo - 1e-9) {
+        y.push(u.len(p[i]));
+        z.push(u.len(p[i + 1]));
+        f.push(scale[i / 2]);
+      }
+    }
+    traces.push({
+      uid: `zone-${k}`,
+      type: 'scatter',
+      mode: 'lines',
+      x: y,
+      y: z,
+      customdata: f,
+      line: { color: SURFACE_COLOURS[name] ?? '#999', width: 7 },
+      opacity: 0.55,
+      name: `surface: ${name.replace('_', ' ')}`,
+      legendgroup: `surface-${name}`,
+      showlegend: !named.has(name),
+      hovertemplate: `${name}<br>y %{x:.2f}: friction × %{customdata:.3f}<extra></extra>`,
+    });
+    named.add(name);
+  }
+  return traces;
+}
+
 function groundTraces(median, u) {
   const { y, z } = profileXY(median, u);
   /** @type {any[]} Plotly traces */
-  const traces = [
-    { uid: 'ground', type: 'scatter', mode: 'lines', x: y, y: z, line: { color: GROUND, width: 2 }, name: 'ground', hovertemplate: 'y %{x:.2f}, z %{y:.3f}<extra>ground</extra>' },
-  ];
+  const traces = hasSurfaces(median) ? zoneTraces(median, u) : [];
+  traces.push({ uid: 'ground', type: 'scatter', mode: 'lines', x: y, y: z, line: { color: GROUND, width: 2 }, name: 'ground', hovertemplate: 'y %{x:.2f}, z %{y:.3f}<extra>ground</extra>' });
   const b = need(median, 'barrier_y_m', 'median');
   if (b !== null) {
     // The ground's height under the barrier: the nearest profile point.
@@ -302,8 +354,10 @@ export function drawSection(div, { median, run, u }) {
   return Plotly.react(div, traces, layout, CONFIG);
 }
 
-/** Speed, heading, roll and lateral position against time, the impact marked. */
-export function drawHistories(div, { run, u }) {
+/** Speed, heading, roll and lateral position against time, the impact marked; and the
+ * driver's inputs when the run has them (`controls`: the core's `controlHistory` at the
+ * trajectory's times). */
+export function drawHistories(div, { run, u, controls = null }) {
   const tr = run.track;
   const t = tr.col('t_s');
   const rows = [
@@ -312,7 +366,13 @@ export function drawHistories(div, { run, u }) {
     { name: 'roll (deg)', y: tr.col('roll_deg') },
     { name: `lateral y (${u.lengthLabel})`, y: tr.col('y_m').map(u.len) },
   ];
+  const wheel = controls ? need(controls, 'hand_wheel_deg', 'controlHistory') : null;
+  const brake = controls ? need(controls, 'brake_demand', 'controlHistory') : null;
+  if (wheel) rows.push({ name: 'hand wheel (deg)', y: Array.from(wheel), uid: 'hand-wheel' });
+  if (brake) rows.push({ name: 'brake demand (0–1)', y: Array.from(brake), uid: 'brake-demand' });
   const n = rows.length;
+  // Six rows need more height than four (style.css .plot.tall.more).
+  div.classList.toggle('more', n > 4);
   const gap = 0.04;
   const h = (1 - gap * (n - 1)) / n;
   const layout = layoutBase({ showlegend: false, hovermode: 'x unified', margin: { l: 60, r: 15, t: 10, b: 40 }, uirevision: 'history' });
@@ -321,7 +381,8 @@ export function drawHistories(div, { run, u }) {
     const top = 1 - i * (h + gap);
     layout[`yaxis${axis}`] = { domain: [top - h, top], title: { text: r.name, font: { size: 10 } }, zeroline: false };
     layout[`xaxis${axis}`] = { anchor: `y${axis}`, matches: i === 0 ? undefined : 'x', showticklabels: i === n - 1, title: i === n - 1 ? { text: 'time from the edge (s)' } : undefined };
-    return { type: 'scatter', mode: 'lines', x: t, y: r.y, xaxis: `x${axis}`, yaxis: `y${axis}`, name: r.name, line: { color: run.colour || CURRENT, width: 1.8 } };
+    const input = r.uid !== undefined;
+    return { uid: r.uid ?? `history-${i}`, type: 'scatter', mode: 'lines', x: t, y: r.y, xaxis: `x${axis}`, yaxis: `y${axis}`, name: r.name, line: { color: input ? '#7a3ec2' : run.colour || CURRENT, width: 1.8 } };
   });
   // The contact events: each impact (red; the first labelled), the tail slap (orange), the
   // loss of contact (green).
@@ -386,7 +447,7 @@ export function playback(planDiv, sectionDiv, { run, median, u }) {
   ];
   const shapes = [];
   if (median) {
-    const [entryEdge, , , farEdge] = need(median, 'breaks_y_m', 'median');
+    const [entryEdge, farEdge] = need(median, 'edges_y_m', 'median');
     const barrier = need(median, 'barrier_y_m', 'median');
     const xr = [Math.min(...x) - 20, Math.max(...x) + 20];
     for (const e of [entryEdge, farEdge]) shapes.push({ type: 'line', x0: u.len(xr[0]), x1: u.len(xr[1]), y0: u.len(e), y1: u.len(e), line: { color: '#999', width: 2 }, layer: 'below' });

@@ -6,8 +6,16 @@
 // (a select's value), `bool` (a checkbox). A blank box means the core's default and is left out
 // of the scenario. The URL holds the fields given, in SI, plus `units`. The defaults shown (the
 // placeholders, `data-default`, the radio checked first) are the core's (`defaults()`).
+//
+// The driver's fields exist only for their choice: a control inside an element with
+// `data-if="path=a|b"` counts only while the control of that path (a radio, a select, or a
+// page-only `data-switch` select such as the brake's kind) has one of those values; otherwise
+// it is hidden and left out. `data-kind="points"` reads "t:v" pairs into two arrays, its own
+// path (the times) and `data-values` (the values); `data-always` sends a select's value even
+// when it is the default (the manoeuvre, which the core needs named).
 import { SYSTEMS, formatInput } from './units.js';
 import { scenarioValue } from './data.js';
+import { parsePairs, formatPairs } from './labels.js';
 
 /** Sets `obj.a.b = value` for path `a.b`. */
 export function setPath(obj, path, value) {
@@ -24,6 +32,30 @@ export function units(form) {
 /** @returns {any[]} the form's controls (inputs and selects with a `data-path`) */
 function controls(form) {
   return [...form.querySelectorAll('[data-path]')];
+}
+
+/** The value of the switch `name`: the checked radio or the select of that path, or a `data-switch` select. */
+function switchValue(form, name) {
+  const radio = form.querySelector(`input[type=radio][data-path="${CSS.escape(name)}"]:checked`);
+  if (radio) return radio.value;
+  const el = form.querySelector(`select[data-path="${CSS.escape(name)}"], [data-switch="${CSS.escape(name)}"]`);
+  return el ? el.value : undefined;
+}
+
+/** Whether an element's every `data-if` (its own and its ancestors') holds. */
+export function active(form, el) {
+  for (let a = el; a && a !== form; a = a.parentElement) {
+    const cond = a.dataset?.if;
+    if (cond === undefined) continue;
+    const [name, values] = cond.split('=');
+    if (!values.split('|').includes(switchValue(form, name))) return false;
+  }
+  return true;
+}
+
+/** Shows the fields of the choices made, hides the others (`data-if`). */
+export function updateVisibility(form) {
+  for (const el of form.querySelectorAll('[data-if]')) el.hidden = !active(form, el);
 }
 
 /** A control's default (`data-default`, set by `applyDefaults`); throws when it has none. */
@@ -43,10 +75,12 @@ function defaultOf(el) {
  * @param {HTMLFormElement} form
  * @param {import('./types.js').Scenario} defaults
  */
-export function applyDefaults(form, defaults) {
+export function applyDefaults(form, defaults, optional = {}) {
   for (const el of controls(form)) {
     const path = el.dataset.path;
-    const v = scenarioValue(defaults, path);
+    // A history's fields are in no default scenario: their defaults are `optional`'s (the
+    // core's for an optional field, null for a required one).
+    const v = path in optional ? optional[path] : scenarioValue(defaults, path);
     el.dataset.default = String(v);
     if (el.type === 'radio') el.checked = el.value === String(v);
     else if (el.dataset.kind === 'name') el.value = String(v);
@@ -79,8 +113,25 @@ export function readForm(form) {
   const scenario = {};
   const given = {};
   const errors = [];
+  for (const el of form.querySelectorAll('[data-switch]')) {
+    if (active(form, el) && el.value !== el.options[0].value) given[el.dataset.switch] = el.value;
+  }
   for (const el of controls(form)) {
     const path = el.dataset.path;
+    if (!active(form, el)) continue;
+    if (el.dataset.kind === 'points') {
+      const text = el.value.trim();
+      if (text === '') continue;
+      const pairs = parsePairs(text);
+      if (pairs === null) {
+        errors.push({ field: path, message: `${path}: "${text}" is not t:value pairs (as 0.5:0, 0.8:90)` });
+        continue;
+      }
+      setPath(scenario, path, pairs.times);
+      setPath(scenario, el.dataset.values, pairs.values);
+      given[path] = formatPairs(pairs.times, pairs.values);
+      continue;
+    }
     if (el.type === 'radio') {
       if (!el.checked) continue;
       setPath(scenario, path, el.value);
@@ -96,7 +147,7 @@ export function readForm(form) {
     }
     if (el.dataset.kind === 'name') {
       const isDefault = el.value === defaultOf(el);
-      if (path === 'vehicle.preset' || !isDefault) setPath(scenario, path, el.value);
+      if (path === 'vehicle.preset' || el.dataset.always !== undefined || !isDefault) setPath(scenario, path, el.value);
       if (!isDefault) given[path] = el.value;
       continue;
     }
@@ -115,11 +166,15 @@ export function fillFromUrl(form, search) {
   const q = new URLSearchParams(search);
   if (q.get('units') === 'us') form.querySelector('input[name=units][value=us]').checked = true;
   const system = units(form);
+  for (const el of form.querySelectorAll('[data-switch]')) {
+    if (q.has(el.dataset.switch)) el.value = q.get(el.dataset.switch);
+  }
   for (const el of controls(form)) {
     const path = el.dataset.path;
     if (!q.has(path)) continue;
     const raw = q.get(path);
-    if (el.type === 'radio') el.checked = el.value === raw;
+    if (el.dataset.kind === 'points') el.value = raw;
+    else if (el.type === 'radio') el.checked = el.value === raw;
     else if (el.dataset.kind === 'bool') el.checked = raw === 'true';
     else if (el.dataset.kind === 'name') el.value = raw;
     else {
@@ -173,7 +228,7 @@ export function showErrors(form, errors, general) {
     const slot = form.querySelector(`.err[data-err-for="${CSS.escape(field)}"]`);
     if (slot) {
       slot.textContent = message;
-      for (const el of form.querySelectorAll(`[data-path="${CSS.escape(field)}"]`)) el.setAttribute('aria-invalid', 'true');
+      for (const el of form.querySelectorAll(`[data-path="${CSS.escape(field)}"], [data-values="${CSS.escape(field)}"]`)) el.setAttribute('aria-invalid', 'true');
     } else {
       general.textContent = message;
     }

@@ -25,13 +25,52 @@
  *
  * @typedef {{
  *   vehicle: ScenarioVehicle,
- *   median: {width_m: number, depth_m: number, slope: number, far_slope: number, barrier: boolean, barrier_offset_m: number},
+ *   median: {width_m: number, depth_m: number, slope: number, far_slope: number, barrier: boolean, barrier_offset_m: number,
+ *     shoulder_width_m: number, shoulder: string, surface: string},
  *   encroachment: {speed_kmh: number, angle_deg: number},
- *   controls: {steering: string},
+ *   controls: {steering: string, hand_wheel?: HandWheel, brake?: Brake},
  *   impact: {impulse_ratio: number, restitution: number | null, barrier_mass_kg: number, barrier_yaw_inertia_kgm2: number},
  *   post: {contact: string},
  *   solver: {dt_s: number, max_time_s: number, sample_interval_s: number},
  * }} Scenario
+ */
+
+/**
+ * A hand-wheel history as the core echoes it, only the fields of its kind: a manoeuvre's
+ * `angle_deg`, `rate_degps`, `delay_s` (and an over-correction's `hold_s`), or points.
+ *
+ * @typedef {{
+ *   manoeuvre: string, angle_deg?: number, rate_degps?: number, delay_s?: number, hold_s?: number,
+ *   times_s?: number[], angles_deg?: number[],
+ * }} HandWheel
+ */
+
+/**
+ * A brake history as the core echoes it: a ramp's `demand`, `delay_s`, `rise_s`, or points; `abs`.
+ *
+ * @typedef {{
+ *   demand?: number, delay_s?: number, rise_s?: number, times_s?: number[], demands?: number[],
+ *   abs: boolean,
+ * }} Brake
+ */
+
+/**
+ * `controlHistory(json, times)`: the driver's inputs at those times, from the core's own
+ * histories; `hand_wheel_deg` null unless the steering is driven, `brake_demand` without a brake.
+ *
+ * @typedef {{hand_wheel_deg: Float64Array | null, brake_demand: Float64Array | null}} ControlHistory
+ */
+
+/**
+ * `choices()`: the names the driver's and the ground's fields accept (the core's), and what the
+ * core fills in for a history's optional fields.
+ *
+ * @typedef {{
+ *   steering: string[], manoeuvres: string[],
+ *   surfaces: {name: string, friction_scale: number, rolling_resistance: number}[],
+ *   max_points: number, border_blend_m: number,
+ *   hand_wheel: {delay_s: number}, brake: {delay_s: number, rise_s: number, abs: boolean},
+ * }} Choices
  */
 
 /**
@@ -120,12 +159,17 @@
  */
 
 /**
- * `median(json)`: the slope breaks (entry edge, entry toe, far toe, far edge; m), the barrier's
- * y (or null), the rounding length, and the ground `[y0, z0, y1, z1, ...]`.
+ * `median(json)`: the slope breaks (entry edge, entry toe, far toe, far edge; m; with a shoulder
+ * the first and last are where the slopes start, a shoulder's width inside `edges_y_m`), the
+ * barrier's y (or null), the rounding length, the ground `[y0, z0, y1, z1, ...]`, the edges
+ * (entry, far), the shoulder's width, the surface zones from the entry edge to the far edge, and
+ * the tyre's friction scale at each profile point.
  *
  * @typedef {{
  *   breaks_y_m: [number, number, number, number], barrier_y_m: number | null,
- *   rounding_m: number, profile: Float64Array,
+ *   rounding_m: number, profile: Float64Array, edges_y_m: [number, number],
+ *   shoulder_width_m: number, zones: {surface: string, from_y_m: number, to_y_m: number}[],
+ *   friction_scale: Float64Array,
  * }} MedianProfile
  */
 
@@ -205,7 +249,7 @@
  * @typedef {{
  *   version: string, presets: Preset[], vehicleFields: VehicleField[],
  *   trajectoryFields: string[], paper: PaperTables, studyCases: StudyCase[],
- *   defaults: Scenario,
+ *   defaults: Scenario, choices: Choices,
  * }} Info
  */
 

@@ -29,11 +29,14 @@ const ops = {
     paper: errant.paperTables(),
     studyCases: errant.studyCases(),
     defaults: errant.defaults(),
+    choices: errant.choices(),
   }),
   /** @param {string} json @returns {import('./types.js').RunResult} */
   run: (json) => errant.run(json),
   /** @param {string} json @returns {import('./types.js').MedianProfile} */
   median: (json) => errant.median(json),
+  /** @param {{json: string, times: Float64Array}} a @returns {import('./types.js').ControlHistory} */
+  controlHistory: (a) => errant.controlHistory(a.json, a.times),
   /** @param {string} contact `full` or `paper` @returns {import('./types.js').StudySummary} */
   studySummary: (contact) => errant.studySummary(contact),
 };

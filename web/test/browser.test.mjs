@@ -373,3 +373,140 @@ test("the PNG exports are titled figures, and the page's links lead somewhere", 
   }
   assert.deepEqual(problems, []);
 });
+
+// ---------------------------------------------------------------- the driver's inputs and the ground
+
+/** Waits for the next run of the current case after `action`. */
+async function nextRun(action) {
+  const runs = Number(await page.getAttribute('body', 'data-runs'));
+  await action();
+  await page.waitForFunction((n) => Number(document.body.dataset.runs) > n, runs, { timeout: TIMEOUT_MS });
+}
+const historyTrace = (uid) => page.evaluate((id) => {
+  const d = document.getElementById('history').data.find((t) => t.uid === id);
+  return d ? { x: [...d.x], y: [...d.y] } : null;
+}, uid);
+
+test('a steer-back preset: the run changes verdict, the hand-wheel trace is drawn, the URL keeps it', { timeout: TIMEOUT_MS }, async () => {
+  await page.goto(url);
+  await page.waitForSelector('body[data-state=ready]', { timeout: TIMEOUT_MS });
+  // The defaults are the paper's: hands off, no brake, the road everywhere; no input traces.
+  assert.equal(await page.isChecked('input[name=steering][value=free]'), true);
+  assert.equal(await page.inputValue('#brake-kind'), 'none');
+  assert.equal(await page.isVisible('[data-path="controls.hand_wheel.angle_deg"]'), false);
+  assert.equal(await historyTrace('hand-wheel'), null);
+  const before = await page.evaluate(() => window.errantCurrent().verdict);
+  assert.equal(before.verdict, 'contained');
+  await nextRun(() => page.selectOption('#driver-preset', 'steer-back'));
+  assert.equal(await page.isChecked('input[name=steering][value=driven]'), true);
+  assert.equal(await page.inputValue('[data-path="controls.hand_wheel.manoeuvre"]'), 'steer_back');
+  assert.equal(await page.inputValue('[data-path="controls.hand_wheel.angle_deg"]'), '90');
+  const r = await page.evaluate(() => ({ verdict: window.errantCurrent().verdict, controls: window.errantCurrent().scenario.controls }));
+  assert.deepEqual(r.controls, { steering: 'driven', hand_wheel: { manoeuvre: 'steer_back', angle_deg: 90, rate_degps: 300, delay_s: 0.5 } });
+  // Steered back towards the road, the car no longer stays in the median: it leaves over the entry edge.
+  assert.equal(r.verdict.verdict, 'redirected');
+  assert.equal(r.verdict.edge, 'entry');
+  assert.match(await page.textContent('#verdict'), /^Redirected.*entry edge/);
+  assert.match(await page.textContent('#scenario-line'), /steer back towards the road 90° at 300°\/s after 0.5 s/);
+  // The hand wheel against time: 0 until 0.5 s, 90 deg from 0.8 s (the core's history).
+  const wheel = await historyTrace('hand-wheel');
+  assert.ok(wheel, 'the hand-wheel trace');
+  wheel.x.forEach((t, i) => {
+    const want = t <= 0.5 ? 0 : t >= 0.8 ? 90 : (t - 0.5) * 300;
+    assert.ok(Math.abs(wheel.y[i] - want) < 1e-9, `t ${t}: ${wheel.y[i]}`);
+  });
+  assert.equal(await historyTrace('brake-demand'), null);
+  assert.match(page.url(), /controls\.steering=driven/);
+  assert.match(page.url(), /controls\.hand_wheel\.angle_deg=90/);
+  // The link reproduces the driver's fields.
+  const fresh = await context.newPage();
+  fresh.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await fresh.goto(page.url());
+  await fresh.waitForSelector('body[data-state=ready]', { timeout: TIMEOUT_MS });
+  assert.equal(await fresh.isChecked('input[name=steering][value=driven]'), true);
+  assert.equal(await fresh.inputValue('[data-path="controls.hand_wheel.rate_degps"]'), '300');
+  assert.equal(await fresh.evaluate(() => window.errantCurrent().digest), await page.evaluate(() => window.errantCurrent().digest));
+  await fresh.close();
+  await page.screenshot({ path: path.join(shots, 'driver-steer-back.png'), fullPage: true });
+  assert.deepEqual(serious(await axe()), []);
+  assert.deepEqual(problems, []);
+});
+
+test("a bad driver value shows its error beside the field, in the field's words", { timeout: TIMEOUT_MS }, async () => {
+  const angle = page.locator('.err[data-err-for="controls.hand_wheel.angle_deg"]');
+  await page.fill('[data-path="controls.hand_wheel.angle_deg"]', '900');
+  await angle.filter({ hasText: 'not 900' }).waitFor({ timeout: TIMEOUT_MS });
+  assert.equal(await angle.textContent(), 'Hand-wheel angle A: -720–720 deg, not 900');
+  assert.equal(await page.getAttribute('[data-path="controls.hand_wheel.angle_deg"]', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#verdict'), /^Not run: Hand-wheel angle A/);
+  await nextRun(() => page.fill('[data-path="controls.hand_wheel.angle_deg"]', '90'));
+  // A required field left blank: the core says so, beside it.
+  const rate = page.locator('.err[data-err-for="controls.hand_wheel.rate_degps"]');
+  await page.fill('[data-path="controls.hand_wheel.rate_degps"]', '');
+  await rate.filter({ hasText: 'required' }).waitFor({ timeout: TIMEOUT_MS });
+  assert.equal(await rate.textContent(), 'Rate: required by this manoeuvre');
+  await nextRun(() => page.fill('[data-path="controls.hand_wheel.rate_degps"]', '300'));
+  assert.equal(await rate.textContent(), '');
+  // Points: text that is no pairs, then pairs the core refuses (times not increasing).
+  // Points chosen, none given yet: the core asks for them, beside the points box.
+  await page.selectOption('[data-path="controls.hand_wheel.manoeuvre"]', 'points');
+  const pts = page.locator('.err[data-err-for="controls.hand_wheel.times_s"]');
+  await pts.filter({ hasText: 'needs 1 to' }).waitFor({ timeout: TIMEOUT_MS });
+  assert.equal(await pts.textContent(), 'Hand wheel, t:angle pairs (s:deg): a history needs 1 to 8 points');
+  assert.equal(await page.isVisible('[data-path="controls.hand_wheel.angle_deg"]'), false);
+  await page.fill('[data-path="controls.hand_wheel.times_s"]', '0.5-0');
+  await pts.filter({ hasText: '0.5-0' }).waitFor({ timeout: TIMEOUT_MS });
+  assert.match(await pts.textContent(), /^Hand wheel, t:angle pairs \(s:deg\): "0.5-0" is not t:value pairs/);
+  await page.fill('[data-path="controls.hand_wheel.times_s"]', '1:0, 0.5:45');
+  await pts.filter({ hasText: 'increase' }).waitFor({ timeout: TIMEOUT_MS });
+  await nextRun(() => page.fill('[data-path="controls.hand_wheel.times_s"]', '0.5:0, 1:-45'));
+  const wheel = await historyTrace('hand-wheel');
+  assert.equal(wheel.y.at(-1), -45);
+  assert.deepEqual(problems, []);
+});
+
+test('a brake with ABS: the demand is drawn; the ground: a shoulder and wet turf in the cross-section', { timeout: TIMEOUT_MS }, async () => {
+  await nextRun(() => page.selectOption('#driver-preset', 'brake-abs'));
+  assert.equal(await page.isChecked('[data-path="controls.brake.abs"]'), true);
+  assert.equal(await page.isVisible('[data-path="controls.hand_wheel.angle_deg"]'), false);
+  const brake = await historyTrace('brake-demand');
+  assert.ok(brake, 'the brake trace');
+  // 0 until 0.5 s, full from 0.7 s (the core's default rise, 0.2 s).
+  brake.x.forEach((t, i) => {
+    const want = t <= 0.5 ? 0 : t >= 0.7 ? 1 : (t - 0.5) / 0.2;
+    assert.ok(Math.abs(brake.y[i] - want) < 1e-12, `t ${t}: ${brake.y[i]}`);
+  });
+  assert.equal(await historyTrace('hand-wheel'), null, 'steering held: no hand-wheel history');
+  // A shoulder on the paper's 1:6 V has no room: the core's error, beside the field.
+  const shoulderErr = page.locator('.err[data-err-for="median.shoulder_width_m"]');
+  await page.fill('[data-path="median.shoulder_width_m"]', '2');
+  await shoulderErr.filter({ hasText: 'do not fit' }).waitFor({ timeout: TIMEOUT_MS });
+  assert.match(await shoulderErr.textContent(), /^Paved shoulder width: the two slopes do not fit/);
+  await nextRun(() => page.fill('[data-path="median.slope"]', '4'));
+  assert.equal(await shoulderErr.textContent(), '');
+  await nextRun(() => page.selectOption('[data-path="median.surface"]', 'turf_wet'));
+  const section = await page.evaluate(() => document.getElementById('section').data.filter((t) => String(t.uid).startsWith('zone-')).map((t) => t.name));
+  assert.deepEqual(section, ['surface: paved dry', 'surface: turf wet', 'surface: paved dry']);
+  const notes = await page.evaluate(() => document.getElementById('plan').layout.annotations.map((a) => a.text));
+  assert.ok(notes.includes('shoulder ends, slope starts'), JSON.stringify(notes));
+  const sc = await page.evaluate(() => window.errantCurrent().scenario);
+  assert.deepEqual([sc.median.shoulder_width_m, sc.median.shoulder, sc.median.surface], [2, 'paved_dry', 'turf_wet']);
+  assert.match(await page.textContent('#scenario-line'), /2\.00 m shoulder paved, dry; slopes mown turf, wet/);
+  await page.screenshot({ path: path.join(shots, 'driver-brake-ground.png'), fullPage: true });
+  // Back to the paper's: the defaults run the paper's case again (its digest).
+  await page.selectOption('#driver-preset', 'released');
+  await page.fill('[data-path="median.shoulder_width_m"]', '');
+  await page.selectOption('[data-path="median.surface"]', 'road');
+  await page.fill('[data-path="median.slope"]', '');
+  await page.waitForFunction(() => {
+    const s = window.errantCurrent().scenario;
+    return s.median.slope === 6 && s.median.shoulder_width_m === 0 && s.median.surface === 'road' && s.controls.steering === 'free' && !s.controls.brake;
+  }, null, { timeout: TIMEOUT_MS });
+  assert.equal(page.url(), url, 'nothing given: the bare address');
+  const digest = await page.evaluate(() => window.errantCurrent().digest);
+  const cli = process.env.ERRANT_CLI ? [path.resolve(root, process.env.ERRANT_CLI), ['run', '--digest', '-']] : ['cargo', ['errant', 'run', '--digest', '-']];
+  const r = spawnSync(cli[0], cli[1], { cwd: root, input: '{}', encoding: 'utf8' });
+  assert.equal(r.stdout.trim(), `digest ${digest}`);
+  assert.deepEqual(serious(await axe()), []);
+  assert.deepEqual(problems, []);
+});

@@ -8,6 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { execFileSync, spawnSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -182,8 +183,8 @@ function assertImpactKeys(impact, where) {
 
 test("the module's exports are the page's", () => {
   assert.deepEqual(Object.keys(errant).filter((k) => !k.startsWith('__')).sort(),
-    ['defaults', 'median', 'paperTables', 'presets', 'run', 'studyCases', 'studySummary', 'trajectoryFields',
-      'vehicleFields', 'version']);
+    ['choices', 'controlHistory', 'defaults', 'median', 'paperTables', 'presets', 'run', 'studyCases', 'studySummary',
+      'trajectoryFields', 'vehicleFields', 'version']);
 });
 
 test('run() has exactly the keys the page reads', () => {
@@ -250,7 +251,15 @@ test('defaults() is the scenario `{}` as the core understands it', () => {
 });
 
 test('median(), paperTables(), presets() and vehicleFields() have exactly their keys', () => {
-  assert.deepEqual(sorted(errant.median('{}')), ['barrier_y_m', 'breaks_y_m', 'profile', 'rounding_m']);
+  assert.deepEqual(sorted(errant.median('{}')), ['barrier_y_m', 'breaks_y_m', 'edges_y_m', 'friction_scale', 'profile',
+    'rounding_m', 'shoulder_width_m', 'zones']);
+  for (const z of errant.median('{}').zones) assert.deepEqual(sorted(z), ['from_y_m', 'surface', 'to_y_m']);
+  const c = errant.choices();
+  assert.deepEqual(sorted(c), ['border_blend_m', 'brake', 'hand_wheel', 'manoeuvres', 'max_points', 'steering', 'surfaces']);
+  assert.deepEqual(sorted(c.hand_wheel), ['delay_s']);
+  assert.deepEqual(sorted(c.brake), ['abs', 'delay_s', 'rise_s']);
+  for (const sf of c.surfaces) assert.deepEqual(sorted(sf), ['friction_scale', 'name', 'rolling_resistance']);
+  assert.deepEqual(sorted(errant.controlHistory('{}', new Float64Array([0]))), ['brake_demand', 'hand_wheel_deg']);
   const p = errant.paperTables();
   assert.deepEqual(sorted(p), ['angles_deg', 'depth_m', 'slopes', 'speed_kmh', 'table1', 'table2', 'width_m']);
   for (const t of p.table1) {
@@ -356,4 +365,110 @@ test("the form's messages: the field's label, the range in the chosen units, wha
     const p = labels.vehicleParam(f.name);
     assert.ok(!p.label.includes('_') && labels.GROUPS.includes(p.group), `${f.name}: ${JSON.stringify(p)}`);
   }
+});
+
+
+// ---------------------------------------------------------------- the driver's inputs and the ground
+
+/** The scenario with every driver and ground input (tests/fixtures/driver_and_ground.json). */
+const FIXTURE = path.join(root, 'tests/fixtures/driver_and_ground.json');
+const fixtureText = readFileSync(FIXTURE, 'utf8');
+
+test('every driver and ground input: the wasm run is the native CLI\'s, digest and all', () => {
+  const scenario = JSON.parse(fixtureText);
+  assert.equal(scenario.controls.steering, 'driven');
+  assert.ok(scenario.controls.hand_wheel && scenario.controls.brake?.abs && scenario.median.shoulder_width_m > 0 && scenario.median.surface !== 'road');
+  const ours = errant.run(fixtureText);
+  // `errant run --digest FILE`: the native core on the same file.
+  const [cmd, argv] = cli ? [cli, ['run', '--digest', FIXTURE]] : ['cargo', ['errant', 'run', '--digest', FIXTURE]];
+  const native = execFileSync(cmd, argv, { cwd: root, encoding: 'utf8' }).trim();
+  assert.match(native, /^digest [0-9a-f]{16}$/);
+  assert.equal(`digest ${ours.digest}`, native);
+  const { json: theirs, status } = host(['run', '-'], fixtureText);
+  assert.equal(status, 0);
+  assert.deepEqual(asCli(ours), theirs);
+  // The echo holds the inputs in the input's shape.
+  assert.deepEqual(ours.scenario.controls, scenario.controls);
+  for (const k of ['shoulder_width_m', 'shoulder', 'surface']) assert.equal(ours.scenario.median[k], scenario.median[k], k);
+  // And the inputs change the run: without them it is another.
+  assert.notEqual(errant.run(JSON.stringify({ ...scenario, controls: {} })).digest, ours.digest);
+});
+
+test('controlHistory() gives the histories at the run\'s times: the manoeuvre and the points by hand', () => {
+  const scenario = JSON.parse(fixtureText);
+  const r = errant.run(fixtureText);
+  const t = new Track(r).col('t_s');
+  const h = errant.controlHistory(fixtureText, Float64Array.from(t));
+  assert.ok(h.hand_wheel_deg instanceof Float64Array && h.brake_demand instanceof Float64Array);
+  assert.equal(h.hand_wheel_deg.length, t.length);
+  // The over-correction by its definition (docs/model.md section 9): (d, 0), (d + A/r, A),
+  // (d + A/r + h, A), (d + 3A/r + h, -A), linear between, held outside.
+  const { angle_deg: A, rate_degps: rate, delay_s: d, hold_s: hold } = scenario.controls.hand_wheel;
+  const lerp = (pts, x) => {
+    if (x <= pts[0][0]) return pts[0][1];
+    for (let k = 1; k < pts.length; k++) if (x < pts[k][0]) return pts[k - 1][1] + ((pts[k][1] - pts[k - 1][1]) * (x - pts[k - 1][0])) / (pts[k][0] - pts[k - 1][0]);
+    return pts.at(-1)[1];
+  };
+  const wheel = [[d, 0], [d + A / rate, A], [d + A / rate + hold, A], [d + (3 * A) / rate + hold, -A]];
+  const b = scenario.controls.brake;
+  const brake = b.times_s.map((ti, k) => [ti, b.demands[k]]);
+  t.forEach((ti, i) => {
+    assert.ok(Math.abs(h.hand_wheel_deg[i] - lerp(wheel, ti)) < 1e-9, `t ${ti}: ${h.hand_wheel_deg[i]} deg`);
+    assert.ok(Math.abs(h.brake_demand[i] - lerp(brake, ti)) < 1e-12, `t ${ti}: ${h.brake_demand[i]}`);
+  });
+  // No input, no history; a bad one, the core's error with its field.
+  assert.deepEqual(errant.controlHistory('{}', new Float64Array([0, 1])), { hand_wheel_deg: null, brake_demand: null });
+  assert.throws(() => errant.controlHistory(JSON.stringify({ controls: { brake: { demand: 2 } } }), new Float64Array([0])), { field: 'controls.brake.demand' });
+});
+
+test('median() with a shoulder: the slopes start inside the edges; the zones and the friction from the core', () => {
+  const m = errant.median(fixtureText);
+  const half = 22.86 / 2;
+  assert.deepEqual(Array.from(m.edges_y_m), [half, -half]);
+  assert.equal(m.shoulder_width_m, 1.5);
+  assert.ok(Math.abs(m.breaks_y_m[0] - (half - 1.5)) < 1e-12 && Math.abs(m.breaks_y_m[3] + (half - 1.5)) < 1e-12);
+  assert.deepEqual(m.zones.map((z) => z.surface), ['paved_wet', 'turf_dry', 'paved_wet']);
+  const scale = Object.fromEntries(errant.choices().surfaces.map((sf) => [sf.name, sf.friction_scale]));
+  const at = (y) => m.friction_scale[Math.round((y - m.profile[0]) / (m.profile[2] - m.profile[0]))];
+  assert.equal(at(0), scale.turf_dry);
+  assert.equal(at(half - 0.75), scale.paved_wet);
+  assert.equal(at(half + 2), 1);
+});
+
+test('every name the core accepts for the driver and the ground has its words, and no words name nothing', () => {
+  const c = errant.choices();
+  const check = (names, table, what) => {
+    assert.deepEqual([...names].sort(), Object.keys(table).sort(), what);
+    for (const n of names) assert.ok(labels.nameLabel(table, n, what).length > 0);
+  };
+  check(c.steering, labels.STEERING_LABELS, 'controls.steering');
+  check(c.manoeuvres, labels.MANOEUVRE_LABELS, 'controls.hand_wheel.manoeuvre');
+  check(c.surfaces.map((sf) => sf.name), labels.SURFACE_LABELS, 'median.surface');
+  assert.throws(() => labels.nameLabel(labels.SURFACE_LABELS, 'ice', 'median.surface'), /median.surface: no words for the core's name ice/);
+});
+
+test('the driver presets are scenarios the core runs', () => {
+  const c = errant.choices();
+  for (const p of labels.DRIVER_PRESETS) {
+    const sc = {};
+    for (const [k, v] of Object.entries(p.fields)) {
+      if (k === 'brake') continue;
+      const keys = k.split('.');
+      let o = sc;
+      for (const key of keys.slice(0, -1)) o = o[key] ??= {};
+      o[keys.at(-1)] = v;
+    }
+    if (sc.controls?.steering) assert.ok(c.steering.includes(sc.controls.steering), p.id);
+    const r = errant.run(JSON.stringify(sc));
+    assert.equal(r.scenario.controls.steering, p.fields['controls.steering'], p.id);
+    assert.equal(r.scenario.controls.brake !== undefined, p.fields.brake === 'ramp', p.id);
+  }
+});
+
+test('the points boxes: "t:v" pairs read and written back', () => {
+  assert.deepEqual(labels.parsePairs('0.5:0, 0.8:90;2 : 90'), { times: [0.5, 0.8, 2], values: [0, 90, 90] });
+  assert.deepEqual(labels.parsePairs(''), { times: [], values: [] });
+  assert.equal(labels.parsePairs('0.5, 0.8'), null);
+  assert.equal(labels.parsePairs('a:1'), null);
+  assert.equal(labels.formatPairs([0.5, 1], [0, -30]), '0.5:0, 1:-30');
 });
