@@ -61,22 +61,28 @@ echo "== wasm-bindgen $version: web/pkg (ES module), target/web/pkg-node (nodejs
 rm -rf web/pkg "$out/pkg-web" "$out/pkg-node"
 # The web package's declarations (errant_wasm.d.ts: each export's name and arguments) are what
 # `tsc --checkJs` (.ci/web-test.sh) checks the page's calls against; the browser never fetches them.
-"$bindgen" --target web --out-dir "$out/pkg-web" "$wasm"
-"$bindgen" --target nodejs --no-typescript --out-dir "$out/pkg-node" "$wasm"
+# --keep-debug: the function names stay until the sqrt patch below has found libm's sqrt by name
+# (wasm-opt drops them after it).
+"$bindgen" --target web --keep-debug --out-dir "$out/pkg-web" "$wasm"
+"$bindgen" --target nodejs --keep-debug --no-typescript --out-dir "$out/pkg-node" "$wasm"
+# Both targets' modules are one file (wasm-bindgen writes the same bytes), so it is patched and
+# optimised once, and the node test checks the very module the page loads.
+web_bg=$out/pkg-web/errant_wasm_bg.wasm
+node_bg=$out/pkg-node/errant_wasm_bg.wasm
+cmp -s "$web_bg" "$node_bg" || { echo "build-web: the web and nodejs modules differ" >&2; exit 1; }
+echo "== libm's sqrt as the instruction f64.sqrt (.ci/wasm-sqrt.mjs: same bits, a third of the time)"
+node .ci/wasm-sqrt.mjs "$web_bg" "$web_bg.sqrt"
+mv "$web_bg.sqrt" "$web_bg"
 if [ "${ERRANT_WASM_OPT:-1}" = 1 ]; then
   # wasm-opt -O3: measured 285 -> 249 KB raw, 116 -> 109 KB gzipped, the 36 runs 4 % faster.
-  # Binaryen keeps IEEE float semantics; the node test checks this very module bit for bit
-  # against the host. Both targets' modules are one file (wasm-bindgen writes the same bytes),
-  # so it is optimised once.
-  web_bg=$out/pkg-web/errant_wasm_bg.wasm
-  node_bg=$out/pkg-node/errant_wasm_bg.wasm
-  cmp -s "$web_bg" "$node_bg" || { echo "build-web: the web and nodejs modules differ" >&2; exit 1; }
+  # Binaryen keeps IEEE float semantics (no --fast-math here); the node test checks this very
+  # module bit for bit against the host.
   node_modules/binaryen/bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-mutable-globals --enable-multivalue --enable-reference-types \
     "$web_bg" -o "$web_bg.opt"
   mv "$web_bg.opt" "$web_bg"
-  cp "$web_bg" "$node_bg"
 fi
+cp "$web_bg" "$node_bg"
 mkdir -p web/pkg
 cp "$out/pkg-web/errant_wasm.js" "$out/pkg-web/errant_wasm_bg.wasm" "$out/pkg-web/errant_wasm.d.ts" web/pkg/
 

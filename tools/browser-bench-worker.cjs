@@ -1,0 +1,15 @@
+// One node worker of tools/browser-bench.mjs: the page's wasm package (nodejs target), answering
+// {op: 'run', arg: scenario JSON} with {ok, value: digest} or {ok: false, error}.
+const { parentPort, workerData } = require('node:worker_threads');
+const path = require('node:path');
+
+const errant = require(path.join(workerData.pkg, 'errant_wasm.js'));
+parentPort.on('message', ({ op, arg }) => {
+  try {
+    if (op !== 'run') throw new Error(`no operation ${op}`);
+    parentPort.postMessage({ ok: true, value: errant.run(arg).digest });
+  } catch (e) {
+    parentPort.postMessage({ ok: false, error: String(e && e.message) });
+  }
+});
+parentPort.postMessage('ready');

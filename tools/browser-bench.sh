@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The browser against native, the same runs beside each other (tools/browser-bench.mjs says
+# which; docs/performance.md, "Browser", has the figures): builds the release CLI and the page
+# (.ci/build-web.sh; ERRANT_BENCH_BUILD=0 skips both), installs Debian's chromium if missing,
+# serves web/ on the loopback and runs the comparison.
+#
+# Usage: tools/browser-bench.sh
+#   ERRANT_BENCH_REPEATS=3 ERRANT_BENCH_THREADS=1,2 ERRANT_BENCH_ENGINES=native,node,chromium
+#   ERRANT_BENCH_JS_FLAGS='--no-liftoff'   (V8 flags for Chromium, e.g. to see the tier-up's part)
+# Not part of `make test`: timings are figures for the note, never a test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [ "${ERRANT_BENCH_BUILD:-1}" = 1 ]; then
+  .ci/build-web.sh >/dev/null
+  cargo build --quiet --release -p errant-cli --bin errant
+fi
+export ERRANT_CLI=target/release/errant ERRANT_PKG_NODE=target/web/pkg-node
+
+if [ ! -x /usr/bin/chromium ]; then
+  echo "== installing Debian's chromium"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq chromium >/dev/null
+fi
+
+mkdir -p target/web
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')
+python3 -m http.server --bind 127.0.0.1 --directory web "$port" >target/web/bench-http.log 2>&1 &
+server=$!
+trap 'kill "$server" 2>/dev/null || true' EXIT
+for _ in $(seq 50); do
+  python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/')" 2>/dev/null && break
+  sleep 0.1
+done
+export ERRANT_URL="http://127.0.0.1:$port/"
+
+echo "== $(nproc) cores; $(cat /proc/cpuinfo | awk -F': ' '/model name/ { print $2; exit }'); node $(node --version); $(/usr/bin/chromium --version 2>/dev/null)"
+node tools/browser-bench.mjs
