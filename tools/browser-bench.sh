@@ -5,8 +5,8 @@
 # serves web/ on the loopback and runs the comparison.
 #
 # Usage: tools/browser-bench.sh
-#   ERRANT_BENCH_REPEATS=3 ERRANT_BENCH_THREADS=1,2 ERRANT_BENCH_ENGINES=native,node,chromium
-#   ERRANT_BENCH_JS_FLAGS='--no-liftoff'   (V8 flags for Chromium, e.g. to see the tier-up's part)
+#   ERRANT_BENCH_ROUNDS=3 ERRANT_BENCH_THREADS=1,2 ERRANT_BENCH_ENGINES=native,node,chromium ERRANT_BENCH_PAGE=1
+#   ERRANT_BENCH_JS_FLAGS=--no-liftoff   (V8 flags for node and Chromium: the tier-up's part)
 # Not part of `make test`: timings are figures for the note, never a test.
 set -euo pipefail
 cd "$(dirname "$0")/.."

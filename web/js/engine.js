@@ -15,9 +15,33 @@ export class ErrantError extends Error {
   }
 }
 
+/** The wasm module's address, beside wasm-bindgen's glue (web/pkg). */
+const WASM_URL = new URL('../pkg/errant_wasm_bg.wasm', import.meta.url);
+
+/**
+ * The simulator's module, fetched and compiled once (streaming where the server sends
+ * application/wasm), for every worker: each instantiates it, and the engine's compiled code
+ * (its optimised tier too) is shared between them.
+ *
+ * @returns {Promise<WebAssembly.Module>}
+ */
+async function compileModule() {
+  if (typeof WebAssembly.compileStreaming === 'function') {
+    try {
+      return await WebAssembly.compileStreaming(fetch(WASM_URL));
+    } catch {
+      // A server that does not send application/wasm: compiled from the bytes below.
+    }
+  }
+  const response = await fetch(WASM_URL);
+  if (!response.ok) throw new Error(`${WASM_URL.pathname}: HTTP ${response.status}`);
+  return WebAssembly.compile(await response.arrayBuffer());
+}
+
 export class Engine {
   /** @param {number} size  workers */
   constructor(size) {
+    const module = compileModule();
     /** @type {{worker: Worker, busy: boolean, job?: any}[]} */
     this.workers = [];
     this.queue = [];
@@ -32,6 +56,10 @@ export class Engine {
         this.fail(slot, new Error(`the simulator's worker failed: ${event.message || 'unknown error'}`));
       };
       this.workers.push(slot);
+      module.then(
+        (m) => worker.postMessage({ module: m }),
+        (e) => worker.postMessage({ module: null, error: String(e && e.message ? e.message : e) }),
+      );
     }
   }
 

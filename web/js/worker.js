@@ -1,8 +1,19 @@
 // One simulator in a worker: the wasm module, answering {id, op, arg} with {id, ok, value, ms}
 // or {id, ok: false, error: {message, field}}. Trajectories go back as transferred buffers.
-import init, * as errant from '../pkg/errant_wasm.js';
+// The module comes compiled from the pool (engine.js), once for all workers, as the first
+// message {module} ({module: null, error} if it could not be had); calls wait for it.
+import { initSync } from '../pkg/errant_wasm.js';
+import * as errant from '../pkg/errant_wasm.js';
 
-const ready = init();
+/** @type {(value?: unknown) => void} */
+let started = () => {};
+/** @type {(reason: unknown) => void} */
+let failed = () => {};
+/** @type {Promise<unknown>} */
+const ready = new Promise((resolve, reject) => {
+  started = resolve;
+  failed = reject;
+});
 
 /** @param {unknown} value */
 function transferables(value) {
@@ -39,6 +50,14 @@ const ops = {
 };
 
 self.onmessage = async (event) => {
+  if ('module' in event.data) {
+    const { module, error } = event.data;
+    if (module) {
+      initSync({ module });
+      started();
+    } else failed(new Error(`the simulator's module could not be loaded: ${error}`));
+    return;
+  }
   const { id, op, arg } = event.data;
   try {
     await ready;
