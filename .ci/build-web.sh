@@ -18,11 +18,9 @@ tools=$root/target/tools
 out=$root/target/web
 mkdir -p "$tools" "$out"
 
-# The web profile: release without debug info, one codegen unit and LTO, for size. None of it
-# changes a float result (Rust has no fast-math; wasm f64 arithmetic is IEEE 754).
-profile=(--config 'profile.web.inherits="release"' --config 'profile.web.debug=0'
-         --config 'profile.web.codegen-units=1' --config 'profile.web.lto=true'
-         --config 'profile.web.opt-level=3' --profile web)
+# The web profile (Cargo.toml [profile.web]): opt-level 3, one codegen unit, fat LTO, panic abort.
+# None of it changes a float result (Rust has no fast-math; wasm f64 arithmetic is IEEE 754).
+profile=(--profile web)
 
 echo "== errant-wasm for wasm32-unknown-unknown"
 wasm=$(
