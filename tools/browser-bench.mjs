@@ -6,6 +6,9 @@
 //     with its trajectory, as the page runs them, N at a time: N `errant run` processes / N
 //     node worker_threads / the page's worker pool (web/js/engine.js) with N workers;
 //   - "run": the scenario {} (one run, one thread);
+//   - "page's jobs": what the page queues for its study (the summary under each reading, then the
+//     36 full runs), N at a time, on each engine; "before": the order the page had before
+//     (the full summary, the 36 runs, then the paper's summary alone);
 //   - "page": the page itself (index.html) in a fresh tab, its own study figure (stats.studyMs).
 //
 // On three engines: native (the release CLI), node (the page's wasm build, target/web/pkg-node)
@@ -46,6 +49,13 @@ const cases = errant.studyCases();
 const CONTACTS = ['full', 'paper'];
 /** The 36 scenarios under one contact model, as JSON text. */
 const scenarios = (contact) => cases.map((c) => JSON.stringify({ ...c.scenario, post: { ...c.scenario.post, contact } }));
+// What the page queues for its study, in its order (web/app.js studyNow, web/js/engine.js
+// runStudy): the core's summary under each reading, then the 36 full-contact runs for their
+// trajectories.
+const fullRuns = scenarios('full').map((s) => ({ op: 'run', arg: s }));
+const pageJobs = [{ op: 'study', arg: 'paper' }, { op: 'study', arg: 'full' }, ...fullRuns];
+// The page's order before it queued the paper's reading first: that summary last, alone.
+const pageJobsBefore = [{ op: 'study', arg: 'full' }, ...fullRuns, { op: 'study', arg: 'paper' }];
 const load = () => loadavg().map((x) => x.toFixed(2)).join(' ');
 
 /** `jobs` through `run`, at most `n` at a time, results in order. */
@@ -97,6 +107,11 @@ const native = {
     const rs = await pool(scenarios(contact), n, (s) => cliOut(['run'], s));
     return { digests: rs.map((r) => JSON.parse(r.text).digest), cpuMs: rs.reduce((a, r) => a + r.cpuMs, 0) };
   }),
+  /** The page's jobs (pageJobs), `n` at a time, in its order. */
+  page: (n, jobs) => nativeTimed(async () => {
+    const rs = await pool(jobs, n, (j) => (j.op === 'study' ? cliOut(['study', '--json', '--contact', j.arg], '') : cliOut(['run'], j.arg)));
+    return { digests: rs.map((r, i) => (jobs[i].op === 'study' ? JSON.parse(r.text).runs.map((x) => x.digest).join(',') : JSON.parse(r.text).digest)), cpuMs: rs.reduce((a, r) => a + r.cpuMs, 0) };
+  }),
   run: () => nativeTimed(async () => {
     const r = await cliOut(['run'], '{}');
     return { digests: [JSON.parse(r.text).digest], cpuMs: r.cpuMs };
@@ -123,12 +138,13 @@ async function nodePool(n) {
     await new Promise((resolve, reject) => { w.once('message', resolve); w.once('error', reject); });
     workers.push(w);
   }
-  const call = (w, arg) => new Promise((resolve, reject) => {
+  const call = (w, arg, op = 'run') => new Promise((resolve, reject) => {
     w.once('message', (m) => (m.ok ? resolve(m.value) : reject(new Error(m.error))));
-    w.postMessage({ op: 'run', arg });
+    w.postMessage({ op, arg });
   });
   return {
     runs: (list) => pool(list, n, (s, k) => call(workers[k], s)),
+    page: (jobs) => pool(jobs, n, (j, k) => call(workers[k], j.arg, j.op)),
     close: () => Promise.all(workers.map((w) => w.terminate())),
   };
 }
@@ -168,6 +184,7 @@ async function openChromium() {
     const t0 = performance.now();
     let digests;
     if (op === 'runs') digests = await Promise.all(arg.map(async (s) => (await engine.call('run', s)).value.digest));
+    else if (op === 'page') digests = await Promise.all(arg.map(async (j) => (j.op === 'study' ? (await engine.call('studySummary', j.arg)).value.runs.map((r) => r.digest).join(',') : (await engine.call('run', j.arg)).value.digest)));
     else if (op === 'study') digests = (await engine.call('studySummary', arg)).value.runs.map((r) => r.digest);
     else digests = [(await engine.call('run', arg)).value.digest];
     return { ms: performance.now() - t0, digests };
@@ -234,6 +251,18 @@ for (const n of threads) for (const contact of CONTACTS) {
     node: () => nodeTimed(() => nodePools[n].runs(list)),
     chromium: () => browser.inPage('runs', n, list),
   });
+}
+
+for (const n of threads) {
+  for (const [what, jobs] of [["page's jobs", pageJobs], ['  before', pageJobsBefore]]) {
+    if (n === 1 && jobs === pageJobsBefore) continue;
+    workloads.push({
+      what, n,
+      native: () => native.page(n, jobs),
+      node: () => nodeTimed(() => nodePools[n].page(jobs)),
+      chromium: () => browser.inPage('page', n, jobs),
+    });
+  }
 }
 
 /** results[what|n][engine] = {first, ms, cpuMs} */

@@ -197,13 +197,16 @@ async function studyNow() {
   const t0 = performance.now();
   $('status').textContent = "Running the paper's study (36 runs)…";
   const landed = [];
+  // The paper's reading queued first: the two summaries (36 runs each, one call) start on the
+  // two workers and the 36 short runs fill in behind them (tools/browser-bench.sh).
+  const paperCall = state.engine.studySummary('paper');
   const result = await runStudy(state.engine, state.info, (r) => landed.push(r));
   // Each slope's median, from the core, for the study's toes in the plan view.
   const slopes = [...new Set(result.runs.map((r) => r.slope))];
   const medians = await Promise.all(slopes.map((n) => state.engine.median(need(result.runs.find((r) => r.slope === n).result, 'scenario', 'run'))));
   state.studyMedians = new Map(slopes.map((n, i) => [n, medians[i]]));
   state.summary = result.summary;
-  state.summaryPaper = (await state.engine.studySummary('paper')).value;
+  state.summaryPaper = (await paperCall).value;
   state.study = result.runs.map((r, i) => ({
     ...r,
     key: `study-${i}`,
