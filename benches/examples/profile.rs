@@ -1,0 +1,72 @@
+//! A small driver for instruction-count profiles (`valgrind --tool=callgrind`, see
+//! `docs/performance.md`): one whole run of the paper's default case, or N derivatives of the
+//! model at a state on the slope.
+//!
+//! ```text
+//! cargo build --release -p errant-benches --example profile
+//! valgrind --tool=callgrind target/release/examples/profile run full     # or: run paper
+//! valgrind --tool=callgrind target/release/examples/profile derivative 10000
+//! valgrind --tool=callgrind target/release/examples/profile step 10000
+//! ```
+
+use std::hint::black_box;
+
+use errant_core::model::{Model, STATE_LEN};
+use errant_core::run;
+use errant_core::scenario::{ContactModel, PostOptions, Scenario};
+use errant_core::terrain::Terrain;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let what = args.get(1).map(String::as_str).unwrap_or("run");
+    let arg = args.get(2).map(String::as_str).unwrap_or("");
+    let mut scenario = Scenario::paper_default();
+    if let Some(dt) = args.get(3) {
+        scenario.solver.dt_s = dt.parse().expect("dt_s");
+    }
+    match what {
+        "run" => {
+            let contact = match arg {
+                "paper" => ContactModel::Paper,
+                _ => ContactModel::Full,
+            };
+            scenario.post = PostOptions { contact };
+            let r = run::run(black_box(&scenario), |_| {}).unwrap();
+            println!(
+                "end {} steps {} t {:.4} s digest {:016x}",
+                r.end.name(),
+                r.steps,
+                r.end_time_s,
+                r.digest
+            );
+        }
+        "derivative" | "step" => {
+            let n: u32 = arg.parse().unwrap_or(10_000);
+            let terrain = Terrain::new(&scenario.median).unwrap();
+            let model = Model::new(&scenario.vehicle, &terrain, scenario.controls.steering);
+            let mut s = model.start_state(
+                scenario.encroachment.speed_mps(),
+                scenario.encroachment.heading_rad(),
+            );
+            for k in 0..1000 {
+                model.step(&mut s, 0.001, k + 1).unwrap();
+            }
+            let mut sum = 0.0;
+            if what == "derivative" {
+                let mut dx = [0.0; STATE_LEN];
+                for _ in 0..n {
+                    model.derivative(black_box(&s.0), &mut dx);
+                    sum += dx[0];
+                }
+            } else {
+                for k in 0..n {
+                    let mut t = black_box(s);
+                    model.step(&mut t, 0.001, k + 1).unwrap();
+                    sum += t.0[0];
+                }
+            }
+            println!("{what} x{n}: {sum}");
+        }
+        _ => eprintln!("usage: profile run [full|paper] [dt] | derivative N | step N"),
+    }
+}
