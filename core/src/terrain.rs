@@ -345,6 +345,7 @@ impl Terrain {
     }
 
     /// What a tyre whose contact point is at lateral position `y_m` sees of the surface.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn grip_at(&self, y_m: f64) -> Grip {
         if self.uniform {
             Grip::ROAD
@@ -484,6 +485,7 @@ impl Terrain {
     }
 
     /// Height, slope and normal at (x, y) in one call.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn sample(&self, x_m: f64, y_m: f64) -> GroundSample {
         let dz_dy = self.slope_dz_dy(x_m, y_m);
         GroundSample {

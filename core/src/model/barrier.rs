@@ -164,6 +164,7 @@ impl BarrierContact {
 
     /// The lasting-contact force of the face on a corner at `point` moving at `velocity` (both
     /// earth), N, earth axes; zero unless the corner is beyond the face and pressed into it.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn corner_force_n(&self, point: DVec3, velocity: DVec3) -> DVec3 {
         let d = self.penetration_m(point);
         let normal = self.stiffness_n_per_m * d - self.damping_ns_per_m * velocity.y;

@@ -51,6 +51,7 @@ pub struct BodySystem {
 impl BodySystem {
     /// The body's own part: its mass and principal inertias, its weight and other forces at the
     /// CG (body axes) and its gyroscopic moment.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn new(mass_kg: f64, inertia_kgm2: DVec3, force_n: DVec3, omega: DVec3) -> BodySystem {
         let mut m = [[0.0; 6]; 6];
         for (k, row) in m.iter_mut().enumerate().take(3) {
@@ -68,6 +69,7 @@ impl BodySystem {
 
     /// Adds a point mass `mass_kg` at `r` (body axes) that follows the body perpendicular to Z,
     /// with the net force `f` it passes to the body (body axes, see the module docs).
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn add_wheel(&mut self, mass_kg: f64, r: DVec3, f: DVec3) {
         // J = [P, -P [r]x]: rows of P [r]x for the perpendicular components x and y.
         // P a_perp + P (alpha x r): x row: a_x + (alpha_y r_z - alpha_z r_y)
@@ -89,6 +91,7 @@ impl BodySystem {
     }
 
     /// Adds a force `f` acting at `r` (both body axes, r from the CG).
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn add_force_at(&mut self, r: DVec3, f: DVec3) {
         let moment = r.cross(f);
         self.rhs[0] += f.x;
@@ -106,6 +109,7 @@ impl BodySystem {
     }
 
     /// Adds a moment about the CG (body axes).
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn add_moment(&mut self, moment: DVec3) {
         self.rhs[3] += moment.x;
         self.rhs[4] += moment.y;
@@ -154,6 +158,7 @@ impl BodySystem {
 }
 
 /// q' = q (0, omega) / 2, as (w, x, y, z).
+#[cfg_attr(feature = "profile", inline(never))]
 pub fn quaternion_rate(q: DQuat, omega: DVec3) -> [f64; 4] {
     let dq = q * DQuat::from_xyzw(omega.x, omega.y, omega.z, 0.0);
     [0.5 * dq.w, 0.5 * dq.x, 0.5 * dq.y, 0.5 * dq.z]

@@ -144,6 +144,7 @@ impl SteeringSystem {
 
     /// Steer acceleration (rad/s^2) at angle `delta`, rate `rate`, under the summed kingpin
     /// moment of the tyres `kingpin_moment_nm`. Zero when the steering is held.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn acceleration(&self, delta: f64, rate: f64, kingpin_moment_nm: f64) -> f64 {
         if self.mode == Steering::Held {
             return 0.0;
@@ -160,6 +161,7 @@ impl SteeringSystem {
 
     /// [`SteeringSystem::acceleration`] of driven steering, the hand wheel at
     /// `hand_wheel_rad`: the column's spring k_c (theta / i_s - delta) added.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn driven_acceleration(
         &self,
         delta: f64,

@@ -126,6 +126,7 @@ impl Suspension {
     }
 
     /// The force of each corner pushing the body up (N), from compressions `s` and their rates.
+    #[cfg_attr(feature = "profile", inline(never))]
     pub fn forces_n(&self, s: &[f64; 4], rate: &[f64; 4]) -> [f64; 4] {
         let mut f = [0.0; 4];
         for (i, c) in self.corners.iter().enumerate() {
