@@ -74,13 +74,37 @@ impl BodySystem {
         // J = [P, -P [r]x]: rows of P [r]x for the perpendicular components x and y.
         // P a_perp + P (alpha x r): x row: a_x + (alpha_y r_z - alpha_z r_y)
         //                           y row: a_y + (alpha_z r_x - alpha_x r_z)
-        let jx = [1.0, 0.0, 0.0, 0.0, r.z, -r.y];
-        let jy = [0.0, 1.0, 0.0, -r.z, 0.0, r.x];
-        for i in 0..6 {
-            for k in 0..6 {
-                self.m[i][k] += mass_kg * (jx[i] * jx[k] + jy[i] * jy[k]);
-            }
-        }
+        // jx = [1, 0, 0, 0, r_z, -r_y], jy = [0, 1, 0, -r_z, 0, r_x]: the entries
+        // m_u (jx_i jx_k + jy_i jy_k) written out where they are not structurally zero (jx's
+        // support is {0, 4, 5}, jy's {1, 3, 5}). A structural zero term is an exact (signed)
+        // zero, so dropping it, and the entries that are nothing else, leaves every bit of the
+        // sum as the full 6 x 6 loop gives it.
+        let (a, b, c) = (r.z, -r.y, r.x);
+        let m = &mut self.m;
+        let aa = mass_kg * (a * a);
+        m[0][0] += mass_kg;
+        m[1][1] += mass_kg;
+        m[3][3] += aa;
+        m[4][4] += aa;
+        m[5][5] += mass_kg * (b * b + c * c);
+        let m04 = mass_kg * a;
+        let m05 = mass_kg * b;
+        let m45 = mass_kg * (a * b);
+        let m13 = mass_kg * -a;
+        let m15 = mass_kg * c;
+        let m35 = mass_kg * (-a * c);
+        m[0][4] += m04;
+        m[4][0] += m04;
+        m[0][5] += m05;
+        m[5][0] += m05;
+        m[4][5] += m45;
+        m[5][4] += m45;
+        m[1][3] += m13;
+        m[3][1] += m13;
+        m[1][5] += m15;
+        m[5][1] += m15;
+        m[3][5] += m35;
+        m[5][3] += m35;
         let moment = r.cross(f);
         self.rhs[0] += f.x;
         self.rhs[1] += f.y;

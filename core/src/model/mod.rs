@@ -391,12 +391,18 @@ impl Model {
             ..Evaluation::default()
         };
         let mut wheel_terms = [(DVec3::ZERO, DVec3::ZERO, 0.0); 4];
+        // The steer angle's sine and cosine once for both front wheels; a rear wheel's angle is
+        // 0, whose sine and cosine are exactly 0 and 1.
+        let steered_sin_cos = (math::sin(delta), math::cos(delta));
         for (i, corner) in self.suspension.corners.iter().enumerate() {
             let r = corner.hardpoint_m + DVec3::Z * s[i];
             let centre = p + rot * r;
             let velocity = v + rot * (omega.cross(r) + DVec3::Z * s_rate[i]);
-            let steer = if corner.steered { delta } else { 0.0 };
-            let (sin_d, cos_d) = (math::sin(steer), math::cos(steer));
+            let (sin_d, cos_d) = if corner.steered {
+                steered_sin_cos
+            } else {
+                (0.0, 1.0)
+            };
             let heading = rot * DVec3::new(cos_d, sin_d, 0.0);
             let axle = rot * DVec3::new(-sin_d, cos_d, 0.0);
             let steering = if corner.steered {
