@@ -58,6 +58,32 @@ pub fn asin_clamped(x: f64) -> f64 {
     libm::asin(x.clamp(-1.0, 1.0))
 }
 
+/// cos(atan(x)) = 1 / sqrt(1 + x^2): the identity, in + * / and one correctly rounded sqrt
+/// instead of two transcendentals (within 2 ulp of libm's cos(atan(x)) over the tyre's range,
+/// `tests/tests/fast_maths.rs`; 0 for |x| beyond 1.3e154, where x^2 overflows and the cosine is
+/// below 1e-154).
+#[inline]
+pub fn cos_atan(x: f64) -> f64 {
+    1.0 / sqrt(1.0 + x * x)
+}
+
+/// sin(2 atan(x)) = 2 x / (1 + x^2): the identity in + * / alone (within a few ulp of libm's
+/// sin(2 atan(x)), `tests/tests/fast_maths.rs`; 0 for |x| beyond 1.3e154).
+#[inline]
+pub fn sin_2atan(x: f64) -> f64 {
+    2.0 * x / (1.0 + x * x)
+}
+
+/// cos(asin(x)) = sqrt((1 - x)(1 + x)), x clamped to [-1, 1] as in [`asin_clamped`]: the
+/// cosine of an angle known by its sine (`tests/tests/fast_maths.rs`). The factored form keeps
+/// its relative error within a few ulp up to |x| = 1 (1 - x is exact there), where
+/// sqrt(1 - x^2) would lose digits.
+#[inline]
+pub fn cos_asin_clamped(x: f64) -> f64 {
+    let s = x.clamp(-1.0, 1.0);
+    sqrt((1.0 - s) * (1.0 + s))
+}
+
 /// Nearest integer, halfway cases away from zero.
 #[inline]
 pub fn round(x: f64) -> f64 {

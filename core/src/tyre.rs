@@ -32,6 +32,11 @@
 //! aligning    t = t0 sqrt(Fz / Fz0) cos(atan(B_t alpha)) cos(alpha),   Mz = -t Fy
 //! ```
 //!
+//! cos(atan x) and sin(2 atan x) are evaluated by their identities 1 / sqrt(1 + x^2) and
+//! 2 x / (1 + x^2) ([`math::cos_atan`], [`math::sin_2atan`]): the same functions to within a
+//! few ulp, at a fraction of the cost (`docs/performance.md`); the arctangents left are those
+//! inside a Magic Formula and the weights G, whose factors C are not 1.
+//!
 //! The weights G are PAC2002's; PAC2002 lets them go negative at slips far outside a tyre
 //! test's range (|alpha| beyond about 13 deg for G_xa with the default coefficients), which would
 //! reverse a force; here they are held at zero instead. The pneumatic trail t0 (at zero slip and
@@ -129,7 +134,7 @@ impl TyreParams {
         let fz0 = self.nominal_load_n;
         self.cornering_stiffness_peak
             * fz0
-            * math::sin(2.0 * math::atan(fz_n / (self.cornering_stiffness_peak_load * fz0)))
+            * math::sin_2atan(fz_n / (self.cornering_stiffness_peak_load * fz0))
     }
 
     /// Longitudinal slip stiffness dFx/dkappa at zero slip, N, at load `fz_n`.
@@ -228,6 +233,18 @@ pub fn forces(p: &TyreParams, fz_n: f64, slip: Slip) -> TyreForces {
 /// grows as D shrinks: the tyre is as stiff at small slip, and saturates sooner). A scale of 1
 /// gives [`forces`] to the bit.
 pub fn forces_on(p: &TyreParams, fz_n: f64, slip: Slip, friction_scale: f64) -> TyreForces {
+    forces_with_cos(p, fz_n, slip, friction_scale, math::cos(slip.angle_rad))
+}
+
+/// [`forces_on`] with cos(alpha) given by the caller (who may know it without a cosine: the
+/// wheel's slip angle is an arcsine, `crate::model::wheel`).
+pub fn forces_with_cos(
+    p: &TyreParams,
+    fz_n: f64,
+    slip: Slip,
+    friction_scale: f64,
+    cos_alpha: f64,
+) -> TyreForces {
     if fz_n.is_nan() || fz_n <= 0.0 {
         return TyreForces::default();
     }
@@ -244,15 +261,15 @@ pub fn forces_on(p: &TyreParams, fz_n: f64, slip: Slip, friction_scale: f64) -> 
     let bx = p.longitudinal_stiffness_n(fz_n) / (cx * dx);
     let fx0 = magic_formula(bx, cx, dx, p.longitudinal_curvature, kappa);
 
-    let bxa = p.rbx1 * math::cos(math::atan(p.rbx2 * kappa));
-    let byk = p.rby1 * math::cos(math::atan(p.rby2 * alpha));
+    let bxa = p.rbx1 * math::cos_atan(p.rbx2 * kappa);
+    let byk = p.rby1 * math::cos_atan(p.rby2 * alpha);
     let fx = weight(bxa, p.rcx1, alpha) * fx0;
     let fy = weight(byk, p.rcy1, kappa) * fy0;
 
     let trail = p.pneumatic_trail_m
         * math::sqrt(fz_n / p.nominal_load_n)
-        * math::cos(math::atan(p.trail_decay * alpha))
-        * math::cos(alpha).max(0.0);
+        * math::cos_atan(p.trail_decay * alpha)
+        * cos_alpha.max(0.0);
     TyreForces {
         fx_n: fx,
         fy_n: fy,

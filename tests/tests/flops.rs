@@ -57,10 +57,24 @@ fn transcendentals_of_one_derivative() {
         longitudinal: -0.02,
         angle_rad: 0.05,
     };
-    let t = counted(|| {
+    let f = counted(|| {
         std::hint::black_box(tyre::forces(&p, 3500.0, slip));
     });
-    println!("{}", show("tyre::forces", &t));
+    println!("{}", show("tyre::forces", &f));
+    // The wheel passes cos(alpha) in (it knows alpha by its sine).
+    let cos_alpha = slip.angle_rad.cos();
+    let t = counted(|| {
+        std::hint::black_box(tyre::forces_with_cos(&p, 3500.0, slip, 1.0, cos_alpha));
+    });
+    println!("{}", show("tyre::forces_with_cos", &t));
+    assert_eq!(get(&f, Op::Cos), get(&t, Op::Cos) + 1);
+    // Two Magic Formulas (two arctangents and a sine each) and the two weights G (an arctangent
+    // and a cosine each): the only transcendentals left in the tyre (tyre.rs); the rest are
+    // the identities' square roots (B_xa, B_yk, the trail's decay) and the trail's sqrt(Fz/Fz0).
+    assert_eq!(get(&t, Op::Atan), 2 * 2 + 2);
+    assert_eq!(get(&t, Op::Sin), 2);
+    assert_eq!(get(&t, Op::Cos), 2);
+    assert_eq!(get(&t, Op::Sqrt), 3 + 1);
 
     let mut dx = [0.0; STATE_LEN];
     let d = counted(|| {
@@ -80,9 +94,7 @@ fn transcendentals_of_one_derivative() {
     assert_eq!(get(&d, Op::Asin), 4);
     assert_eq!(get(&d, Op::Tanh), 4 + 1);
     // At speed the low-speed fade is exactly zero and costs no cosine: every cosine and sine
-    // beyond the tyres' is a wheel's steer angle (model/mod.rs).
-    let steer_sin = get(&d, Op::Sin) - 4 * get(&t, Op::Sin);
-    let steer_cos = get(&d, Op::Cos) - 4 * get(&t, Op::Cos);
-    assert_eq!(steer_sin, steer_cos);
-    println!("  sin/cos of the steer angle: {steer_sin} each");
+    // beyond the tyres' is the steer angle's, once for both front wheels (model/mod.rs).
+    assert_eq!(get(&d, Op::Sin), 4 * get(&t, Op::Sin) + 1);
+    assert_eq!(get(&d, Op::Cos), 4 * get(&t, Op::Cos) + 1);
 }

@@ -463,11 +463,12 @@ pub fn contact_braked(
     ];
 
     let alpha = math::asin_clamped(u_y / sigma_y);
+    let cos_alpha = math::cos_asin_clamped(u_y / sigma_y);
     let r = (u_x / sigma_x).clamp(-MAX_LONGITUDINAL_SLIP_RATIO, MAX_LONGITUDINAL_SLIP_RATIO);
     let kappa = -r / math::sqrt(1.0 - r * r);
     let grip = terrain.grip_at(c.y);
     let scale = grip.friction_scale;
-    let f = tyre::forces_on(
+    let f = tyre::forces_with_cos(
         &tyres.model,
         fz,
         Slip {
@@ -475,6 +476,7 @@ pub fn contact_braked(
             angle_rad: alpha,
         },
         scale,
+        cos_alpha,
     );
 
     let rolling = math::abs(v_x);
