@@ -67,6 +67,31 @@ fn main() {
             }
             println!("{what} x{n}: {sum}");
         }
-        _ => eprintln!("usage: profile run [full|paper] [dt] | derivative N | step N"),
+        "modes" => {
+            // The step check's fastest mode of each preset (paper reading, then full contact).
+            for preset in errant_core::vehicle::presets::PRESETS.iter() {
+                for contact in [ContactModel::Paper, ContactModel::Full] {
+                    let mut s = Scenario::paper_case(preset, 6.0, 10.0);
+                    s.post = PostOptions { contact };
+                    let terrain = Terrain::new(&s.median).unwrap();
+                    let mut model = Model::new(&s.vehicle, &terrain, s.controls.steering);
+                    if contact == ContactModel::Full {
+                        let face = terrain.barrier_y_m().unwrap();
+                        model =
+                            model.with_barrier(errant_core::model::barrier::BarrierContact::new(
+                                &s.vehicle, face, &s.impact,
+                            ));
+                    }
+                    let (rate, field) = model.fastest_mode();
+                    println!(
+                        "{:20} {:6} fastest {rate:7.1} 1/s ({field}): largest dt {:.3} ms",
+                        preset.name,
+                        contact.name(),
+                        1e3 * errant_core::model::MAX_STABLE_RATE_DT / rate
+                    );
+                }
+            }
+        }
+        _ => eprintln!("usage: profile run [full|paper] [dt] | derivative N | step N | modes"),
     }
 }
