@@ -20,9 +20,9 @@
 # the real-time factor at 168 MHz), failing if any is over its budget below.
 #
 # What runs, every time: the single-run image on both cores (the default scenario is full
-# contact and goes on to the 20 s limit: 1.4e9 instructions on the M7, 4.4e10 on the M4F, whose
+# contact and goes on to the 20 s limit: 1.46e9 instructions on the M7, 3.6e10 on the M4F, whose
 # f64 is software; the M4F image skips the second, quiet timing of the run, which would double
-# its time in QEMU) and the study on the Cortex-M7 under the paper's reading (1.56e10
+# its time in QEMU) and the study on the Cortex-M7 under the paper's reading (1.58e10
 # instructions). The M4F jobs run in QEMU beside the M7 ones (QEMU's icount mode is one
 # thread), so on 2 cores the QEMU part takes about as long as the M4F run.
 # The study under full contact is 3.2 times those instructions (4.98e10: all 36 runs slide
@@ -33,8 +33,8 @@
 # it; the whole script 6.3 minutes warm. At QEMU's unloaded rate here (about 2.7e8
 # instructions a second, the 40 s of the former 1.1e10-instruction study) that is about 1 and
 # 3 minutes for the study, 2-3 minutes for the M4F run, about 3-4 minutes for the script.
-# The study on the M4F (about 4.8e11 instructions under the paper's reading, the M7's 1.56e10
-# times the single run's M4F / M7 ratio of 30.7: some 20 minutes in QEMU, estimated, not run
+# The study on the M4F (about 3.9e11 instructions under the paper's reading, the M7's 1.58e10
+# times the single run's M4F / M7 ratio of 24.8: some 20 minutes in QEMU, estimated, not run
 # here) only with ERRANT_FIRMWARE_STUDY_M4F=1.
 #
 # Usage: .ci/firmware.sh                   (`make firmware`; part of `make test`)
