@@ -119,6 +119,20 @@ pub struct Profile {
 }
 
 impl Profile {
+    /// The profile through the points (`times_s`[k], `value`(`values`[k])) (checked input: as
+    /// many times as values).
+    pub fn through(times_s: &Points, values: &Points, value: impl Fn(f64) -> f64) -> Profile {
+        let mut pts = [(0.0, 0.0); MAX_POINTS];
+        let n = times_s.as_slice().len().min(values.as_slice().len());
+        for (slot, (&t, &v)) in pts
+            .iter_mut()
+            .zip(times_s.as_slice().iter().zip(values.as_slice()))
+        {
+            *slot = (t, value(v));
+        }
+        Profile::new(&pts[..n])
+    }
+
     /// The profile through `points` (at most [`MAX_POINTS`]; the rest are dropped: check first).
     pub fn new(points: &[(f64, f64)]) -> Profile {
         let mut p = Profile::default();
@@ -312,18 +326,7 @@ impl HandWheel {
         let d = self.delay_s;
         match self.manoeuvre {
             Manoeuvre::Points => {
-                let mut pts = [(0.0, 0.0); MAX_POINTS];
-                let n = self.times_s.as_slice().len();
-                for (k, (&t, &v)) in self
-                    .times_s
-                    .as_slice()
-                    .iter()
-                    .zip(self.angles_deg.as_slice())
-                    .enumerate()
-                {
-                    pts[k] = (t, math::deg_to_rad(v));
-                }
-                Profile::new(&pts[..n])
+                Profile::through(&self.times_s, &self.angles_deg, math::deg_to_rad)
             }
             Manoeuvre::SteerBack => Profile::new(&[(d, 0.0), (d + ramp.max(1e-6), a)]),
             Manoeuvre::OverCorrection => {
@@ -392,18 +395,7 @@ impl Brake {
                 (self.delay_s + self.rise_s, self.demand),
             ])
         } else {
-            let mut pts = [(0.0, 0.0); MAX_POINTS];
-            let n = self.times_s.as_slice().len();
-            for (k, (&t, &v)) in self
-                .times_s
-                .as_slice()
-                .iter()
-                .zip(self.demands.as_slice())
-                .enumerate()
-            {
-                pts[k] = (t, v);
-            }
-            Profile::new(&pts[..n])
+            Profile::through(&self.times_s, &self.demands, |v| v)
         }
     }
 }
