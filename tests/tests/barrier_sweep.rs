@@ -10,8 +10,10 @@
 
 use std::collections::BTreeMap;
 
+use errant_core::controls::Brake;
 use errant_core::run::{self, End, StepProbe};
 use errant_core::scenario::{ContactModel, Scenario, Steering};
+use errant_core::surface::Surface;
 use errant_core::terrain::MedianParams;
 use errant_core::vehicle::PRESETS;
 use errant_tests::SplitMix64;
@@ -28,7 +30,8 @@ const LONGEST_RUN_S: f64 = 6.0;
 
 /// A random scenario with full contact: any preset, slopes 1:2-1:12 (each side its own half
 /// the time), widths 8-40 m, depths up to what fits, the barrier anywhere on the bottom, 20-130
-/// km/h, 1-45 deg, the steering free or held, mu in [0.1, 0.6], e by Eq. 19 or in [0, 0.6].
+/// km/h, 1-45 deg, the steering free or held, mu in [0.1, 0.6], e by Eq. 19 or in [0, 0.6]; a
+/// brake ramp one time in three, a named surface on the median one time in three.
 fn scenario(rng: &mut SplitMix64) -> Scenario {
     let preset = &PRESETS[(rng.next_u64() % PRESETS.len() as u64) as usize];
     let mut s = Scenario::paper_default();
@@ -69,6 +72,22 @@ fn scenario(rng: &mut SplitMix64) -> Scenario {
     let across = 0.5 * width_m + 0.6 - s.median.barrier_offset_m;
     let lateral = s.encroachment.speed_mps() * s.encroachment.angle_deg.to_radians().sin();
     s.solver.max_time_s = (across / lateral + AFTER_CONTACT_S).min(LONGEST_RUN_S);
+    // The passive inputs (`docs/model.md` section 9), each one time in three: a brake ramp
+    // (with or without ABS), and the median's surface (the shoulder left out: the barrier's
+    // place was drawn on the bottom without one). A driven hand wheel is not drawn: the
+    // driver's hands do work on the steering, and the energy checks below assume a car that
+    // only loses energy.
+    if rng.next_u64().is_multiple_of(3) {
+        s.controls.brake = Some(Brake::ramp(
+            rng.uniform(0.2, 1.0),
+            rng.uniform(0.0, 1.5),
+            rng.uniform(0.05, 0.5),
+            rng.next_u64().is_multiple_of(2),
+        ));
+    }
+    if rng.next_u64().is_multiple_of(3) {
+        s.surfaces.median = Surface::ALL[(rng.next_u64() % Surface::ALL.len() as u64) as usize];
+    }
     s.validate().expect("the generator draws valid scenarios");
     s
 }
@@ -179,8 +198,9 @@ fn sweep(cases: impl Iterator<Item = u64>) -> Tally {
                     free_model.barrier = None;
                     let (mut with, mut without) = (s0, s0);
                     let dt = s.solver.dt_s;
-                    if p.model.step(&mut with, dt, p.step).is_ok()
-                        && free_model.step(&mut without, dt, p.step).is_ok()
+                    let t0 = p.t_s - dt;
+                    if p.model.step_at(&mut with, t0, dt, p.step).is_ok()
+                        && free_model.step_at(&mut without, t0, dt, p.step).is_ok()
                     {
                         let share = (p.model.energy_j(&with) - p.model.energy_j(&s0))
                             - (free_model.energy_j(&without) - free_model.energy_j(&s0));
@@ -208,9 +228,12 @@ fn sweep(cases: impl Iterator<Item = u64>) -> Tally {
                         if let (Some(s0), 0) = (prev_state_for_drift, t.free_steps % 8) {
                             let dt = s.solver.dt_s;
                             let (mut one, mut two) = (s0, s0);
-                            if p.model.step(&mut one, dt, p.step).is_ok()
-                                && p.model.step(&mut two, 0.5 * dt, p.step).is_ok()
-                                && p.model.step(&mut two, 0.5 * dt, p.step).is_ok()
+                            let t0 = p.t_s - dt;
+                            if p.model.step_at(&mut one, t0, dt, p.step).is_ok()
+                                && p.model.step_at(&mut two, t0, 0.5 * dt, p.step).is_ok()
+                                && p.model
+                                    .step_at(&mut two, t0 + 0.5 * dt, 0.5 * dt, p.step)
+                                    .is_ok()
                             {
                                 let drift = (p.model.energy_j(&one) - p.model.energy_j(&two)).abs();
                                 t.free_drift_j = t.free_drift_j.max(drift);
