@@ -119,7 +119,7 @@ pub struct Profile {
 }
 
 impl Profile {
-    /// The profile through the points (`times_s`[k], `value`(`values`[k])) (checked input: as
+    /// The profile through the points (`times_s[k]`, `value(values[k])`) (checked input: as
     /// many times as values).
     pub fn through(times_s: &Points, values: &Points, value: impl Fn(f64) -> f64) -> Profile {
         let mut pts = [(0.0, 0.0); MAX_POINTS];
