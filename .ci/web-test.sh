@@ -26,15 +26,8 @@ if [ ! -x /usr/bin/chromium ]; then
 fi
 
 # A free port on the loopback, and a static server there for the length of the tests.
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')
-python3 -m http.server --bind 127.0.0.1 --directory web "$port" >target/web/http.log 2>&1 &
-server=$!
-trap 'kill "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 50); do
-  python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/')" 2>/dev/null && break
-  sleep 0.1
-done
-export ERRANT_URL="http://127.0.0.1:$port/"
+. .ci/serve-web.sh
+serve_web target/web/http.log
 
 echo "== node --test web/test/ (wasm under node against the CLI; the page in Chromium)"
 node --test --test-concurrency=1 web/test/
