@@ -34,12 +34,22 @@ where
     F: FnMut(f64, &[f64; N], &mut [f64; N]),
 {
     let mut k1 = [0.0; N];
+    f(t, x, &mut k1);
+    rk4_step_from(f, t, dt, x, &k1);
+}
+
+/// [`rk4_step`] with its first stage `k1 = f(t, x)` already evaluated (by a caller that looked
+/// at it first: [`crate::model::Model::advance`]). The same operations in the same order, so the
+/// same bits.
+pub fn rk4_step_from<const N: usize, F>(mut f: F, t: f64, dt: f64, x: &mut [f64; N], k1: &[f64; N])
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]),
+{
     let mut k2 = [0.0; N];
     let mut k3 = [0.0; N];
     let mut k4 = [0.0; N];
     let mut probe = [0.0; N];
     let half = 0.5 * dt;
-    f(t, x, &mut k1);
     for i in 0..N {
         probe[i] = x[i] + half * k1[i];
     }

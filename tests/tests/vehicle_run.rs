@@ -147,20 +147,40 @@ fn a_run_is_a_pure_function_of_its_scenario() {
     assert_eq!(sa, sb);
 }
 
-/// A step too coarse for the vehicle's fastest mode is refused, naming `solver.dt_s` and the
-/// largest step accepted.
+/// A whole step longer than the static bound on the fastest mode allows (the C-class's is
+/// 1.42 ms, `docs/performance.md` section 5) is accepted and divided: the pre-collision run at
+/// 5 ms takes one substep per step at speed (more than nine steps in ten; the tyres' loads as
+/// the car crosses the V's bottom ask for two) and never more than the static bound asks
+/// (`model/stiffness.rs`), and every step's substeps are counted in the probe.
 #[test]
-fn a_step_too_coarse_for_the_vehicle_is_refused() {
+fn a_step_beyond_the_static_bound_is_divided_into_substeps() {
     let mut s = Scenario::paper_default();
     s.solver.dt_s = 0.005;
     s.solver.sample_interval_s = 0.01;
-    match run::pre_collision(&s, |_| {}) {
-        Err(Error::OutOfRange { field, max, .. }) => {
-            assert_eq!(field, "solver.dt_s");
-            assert!(max > 0.001 && max < 0.005, "largest step {max}");
-        }
-        other => panic!("{other:?}"),
-    }
+    let terrain = errant_core::terrain::Terrain::new(&s.median).unwrap();
+    let model = errant_core::model::Model::new(&s.vehicle, &terrain, s.controls.steering);
+    let most = (0.005 * model.fastest_rate_per_s() / errant_core::model::MAX_STABLE_RATE_DT).ceil();
+    assert!(most >= 2.0, "the static bound divides a 5 ms step: {most}");
+    let mut steps: Vec<(f64, u32)> = Vec::new();
+    s.post.contact = errant_core::scenario::ContactModel::Paper;
+    let r = run::run_probed(&s, |_| {}, |p| steps.push((p.t_s, p.substeps_in_step))).unwrap();
+    let contact = r
+        .contact
+        .expect("the default run reaches the barrier")
+        .time_s;
+    let before: Vec<u32> = steps
+        .iter()
+        .filter(|(t, _)| *t + 0.005 < contact)
+        .map(|&(_, n)| n)
+        .collect();
+    assert!(before.len() > 400);
+    let single = before.iter().filter(|&&n| n == 1).count();
+    assert!(
+        single as f64 > 0.9 * before.len() as f64,
+        "on the slope at speed a step is one substep: {single} of {}",
+        before.len()
+    );
+    assert!(steps.iter().all(|&(_, n)| n >= 1 && n as f64 <= 2.0 * most));
 }
 
 /// The recorder thins by halves when full, keeps the samples evenly spaced, and keeps the last.

@@ -9,6 +9,7 @@
 //! - [`suspension`]: hardpoints, springs, dampers, bump and rebound stops, anti-roll bars.
 //! - [`wheel`]: the contact on the local plane, normal load, relaxation, tyre forces, spin.
 //! - [`steering`]: the steer degree of freedom driven by the kingpin moments.
+//! - [`stiffness`]: the fast modes, the step check, and the division of a step into substeps.
 //!
 //! A [`Model`] holds the constants derived once from the vehicle data, the ground and the
 //! steering mode; the state is passed in and out ([`Model::step`]): nothing else is carried
@@ -37,12 +38,14 @@ pub mod barrier;
 pub mod body;
 pub mod state;
 pub mod steering;
+pub mod stiffness;
 pub mod suspension;
 pub mod wheel;
 
 use glam::{DMat3, DQuat, DVec3};
 
 pub use state::{State, FL, FR, RL, RR, STATE_LEN};
+pub use stiffness::{SubstepPlan, MAX_STABLE_RATE_DT};
 
 use crate::controls::Profile;
 use crate::error::Error;
@@ -64,14 +67,6 @@ use wheel::{SteerMotion, Tyres, WheelBrake, WheelMotion, WheelOutput};
 
 /// Density of still air at sea level (ISA), kg/m^3.
 pub const AIR_DENSITY_KGPM3: f64 = 1.225;
-
-/// The largest |lambda dt| of the model's fastest mode that [`Model::check_step`] accepts:
-/// about half RK4's stability limit (2.8 on the imaginary axis, 2.8 on the real one). The
-/// fastest modes are stiff and well damped (the wheel spin on its tread, the tyre's radial
-/// spring on the unsprung mass), so this bound keeps them stable with room for the brief load
-/// peaks beyond those [`Model::fastest_rate_per_s`] assumes; the vehicle's own motion (body
-/// modes of 1-2 Hz, steering of about 4 Hz) is resolved far more finely at the default 1 ms.
-pub const MAX_STABLE_RATE_DT: f64 = 1.5;
 
 /// The model's constants: the vehicle, the ground and the steering mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -184,132 +179,6 @@ impl Model {
 
     /// Number of tyre-model evaluations per [`Model::step`]: four wheels, four Runge-Kutta stages.
     pub const TYRE_CALLS_PER_STEP: u32 = 16;
-
-    /// An upper estimate of the model's fastest rate |lambda|, 1/s: the stiffest of the wheel
-    /// hop (tyre, spring and stop on the unsprung mass), the wheel spin on its tread spring (and its
-    /// low-speed damping and its rolling resistance near rest), the
-    /// tread's relaxation at 60 m/s, and the steering's stop, damping and friction band.
-    pub fn fastest_rate_per_s(&self) -> f64 {
-        self.fastest_mode().0
-    }
-
-    /// [`Model::fastest_rate_per_s`] and the vehicle field that sets it (for errors).
-    pub fn fastest_mode(&self) -> (f64, &'static str) {
-        let t = &self.tyres;
-        let s = &self.suspension;
-        let mut fastest = (0.0f64, "");
-        let mut consider = |rate: f64, field: &'static str| {
-            if rate > fastest.0 || rate.is_nan() {
-                fastest = (rate, field);
-            }
-        };
-        // Three times the heaviest static load: a hard landing; RK4's stability limit (2.8)
-        // leaves room for brief peaks beyond it.
-        let heaviest = s
-            .corners
-            .iter()
-            .fold(0.0f64, |m, c| m.max(c.static_tyre_load_n));
-        let peak_load = 3.0 * heaviest;
-        for c in &s.corners {
-            let k = t.vertical_rate_n_per_m + c.spring_rate_n_per_m + s.stop_rate_n_per_m;
-            let m = c.unsprung_mass_kg;
-            let damping = (t.vertical_damping_ns_per_m + c.damping_ns_per_m) / m;
-            let field = if c.steered {
-                "vehicle.front_unsprung_mass_kg"
-            } else {
-                "vehicle.rear_unsprung_mass_kg"
-            };
-            consider(math::sqrt(k / m), field);
-            consider(damping, field);
-        }
-        let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
-        // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
-        let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
-        consider(2.0 * spin, "vehicle.wheel_spin_inertia_kgm2");
-        let rolling = t.rolling_resistance * peak_load * t.radius_m * t.radius_m
-            / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * t.spin_inertia_kgm2);
-        consider(rolling, "vehicle.wheel_spin_inertia_kgm2");
-        consider(
-            60.0 / t.lateral_relaxation_m,
-            "vehicle.tyre_lateral_relaxation_m",
-        );
-        consider(
-            60.0 / t.longitudinal_relaxation_m,
-            "vehicle.tyre_longitudinal_relaxation_m",
-        );
-        // The tread's twist (wheel.rs, "Bore torque"): its friction term at the largest carrier
-        // rate assumed and the shortest travel, plus its relaxation at V_low.
-        consider(
-            wheel::MAX_TWIST_RATE_RADPS / wheel::MIN_TWIST_TRAVEL_RAD
-                + wheel::LOW_SPEED_MPS / t.twist_relaxation_m,
-            "vehicle.tyre_vertical_rate_n_per_m",
-        );
-        if let Some(b) = &self.barrier {
-            let compliance = barrier::largest_corner_compliance_per_kg(self, b);
-            let [spring, damper, friction] =
-                b.fastest_rate_per_s(compliance, self.whole_vehicle.mass_kg);
-            consider(spring, "post.contact");
-            consider(damper, "post.contact");
-            consider(friction, "impact.impulse_ratio");
-        }
-        if self.drive.brake_demand.is_some() {
-            // The brake near lock: T R_e / (V_b J_w) at full demand, R_e at most R0.
-            let t = self.drive.brake_capacity_nm[FL].max(self.drive.brake_capacity_nm[RL]);
-            consider(
-                t * self.tyres.radius_m
-                    / (wheel::BRAKE_SMOOTHING_MPS * self.tyres.spin_inertia_kgm2),
-                "vehicle.brake_torque_capacity_nm",
-            );
-        }
-        let st = &self.steering;
-        if st.mode == Steering::Driven {
-            consider(
-                math::sqrt(st.column_stiffness_nm_per_rad / st.inertia_kgm2),
-                "vehicle.steering_inertia_kgm2",
-            );
-        }
-        if st.mode != Steering::Held {
-            let j = st.inertia_kgm2;
-            let field = "vehicle.steering_inertia_kgm2";
-            consider(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j), field);
-            consider(st.damping_nms_per_rad / j, field);
-            consider(
-                st.friction_nm / (steering::FRICTION_NULL_BAND_RADPS * j),
-                field,
-            );
-            // The two front tyres' twist springs on the steering (k_eff <= k_psi).
-            consider(
-                math::sqrt(2.0 * t.torsional_stiffness_nm_per_rad / j),
-                field,
-            );
-        }
-        fastest
-    }
-
-    /// Checks that the step `dt_s` resolves the model's fastest mode
-    /// ([`MAX_STABLE_RATE_DT`]). The error names `solver.dt_s` and the largest step accepted,
-    /// or, when even the smallest accepted step is too coarse, the vehicle field that makes the
-    /// mode that fast.
-    pub fn check_step(&self, dt_s: f64) -> Result<(), Error> {
-        let (rate, field) = self.fastest_mode();
-        let max_dt = MAX_STABLE_RATE_DT / rate;
-        let min_dt = crate::scenario::DT_RANGE_S.0;
-        if max_dt.is_nan() || max_dt < min_dt {
-            return Err(Error::Inconsistent {
-                field,
-                reason: crate::limits::MODE_TOO_FAST_REASON,
-            });
-        }
-        if dt_s.is_nan() || dt_s > max_dt {
-            return Err(Error::OutOfRange {
-                field: "solver.dt_s",
-                value: dt_s,
-                min: min_dt,
-                max: max_dt,
-            });
-        }
-        Ok(())
-    }
 
     /// Advances `state` by one RK4 step of `dt_s` and renormalises its quaternion; `step` (the
     /// step's number) names a non-finite result. The step starts at time 0 from the edge: for a

@@ -378,6 +378,13 @@ pub struct WheelOutput {
     pub bore_torque_nm: f64,
     /// Rate of the tread's twist psi, rad/s.
     pub twist_rate_radps: f64,
+    /// Rate of the radial deflection, delta' = -n . v_W, m/s (also off the ground).
+    pub deflection_rate_mps: f64,
+    /// The contact point's velocity in the contact frame: v_x, v_sy and the longitudinal slip
+    /// velocity v_sx, m/s (zero off the ground).
+    pub slip_velocity_mps: [f64; 3],
+    /// The carrier's rate about the ground normal, w_rel, rad/s (zero off the ground).
+    pub carrier_normal_rate_radps: f64,
 }
 
 /// The contact of one wheel with deflection states `u_y`, `u_x` (m) and twist `psi` (rad),
@@ -419,6 +426,8 @@ pub fn contact_braked(
         deflection_m: deflection,
         ..WheelOutput::default()
     };
+    let deflection_rate = -n.dot(wheel.velocity_mps);
+    out.deflection_rate_mps = deflection_rate;
     if deflection <= 0.0 || deflection.is_nan() {
         out.deflection_rates_mps = [-u_y / AIRBORNE_RELAXATION_S, -u_x / AIRBORNE_RELAXATION_S];
         out.twist_rate_radps = -psi / AIRBORNE_RELAXATION_S;
@@ -426,7 +435,6 @@ pub fn contact_braked(
         return out;
     }
     let c = out.contact_m;
-    let deflection_rate = -n.dot(wheel.velocity_mps);
     let fz = (tyres.vertical_rate_n_per_m * deflection
         + tyres.vertical_damping_ns_per_m * deflection_rate)
         .max(0.0);
@@ -457,6 +465,7 @@ pub fn contact_braked(
     let sigma_x = tyres.longitudinal_relaxation_m;
     let speed_y = math::sqrt(v_x * v_x + v_sy * v_sy);
     let speed_x = math::sqrt(v_x * v_x + v_sx * v_sx);
+    out.slip_velocity_mps = [v_x, v_sy, v_sx];
     out.deflection_rates_mps = [
         v_sy - speed_y * u_y / sigma_y,
         v_sx - speed_x * u_x / sigma_x,
@@ -488,6 +497,7 @@ pub fn contact_braked(
         carrier_rate += s.kingpin_axis * s.rate_radps;
     }
     let w_rel = carrier_rate.dot(n);
+    out.carrier_normal_rate_radps = w_rel;
     let (travel, k_eff) = tyres.twist_limits(tyres.max_bore_torque_nm(fz, deflection) * scale);
     let eps = BORE_SLIP_SMOOTHING_RADPS;
     out.twist_rate_radps = w_rel

@@ -21,7 +21,7 @@ pub const CROSSING_REFINEMENTS: u32 = 3;
 /// How close to the face a refined crossing puts the corner, m.
 pub const CROSSING_TOLERANCE_M: f64 = 1e-6;
 use crate::model::barrier::{self, BarrierContact, IMPACT_SPEED_MPS};
-use crate::model::{body, Model, State};
+use crate::model::{body, Model, State, SubstepPlan};
 use crate::redirection::{PlanarMotion, RedirectionWatch};
 use crate::scenario::{ContactModel, Scenario};
 use crate::terrain::Terrain;
@@ -40,6 +40,9 @@ pub struct StepProbe<'a> {
     pub model: &'a Model,
     /// Impacts solved within the step.
     pub impacts_in_step: u32,
+    /// RK4 substeps taken within the step, crossings' partial steps included
+    /// ([`Model::advance`]).
+    pub substeps_in_step: u32,
 }
 
 /// The constants of one run.
@@ -50,6 +53,8 @@ pub(super) struct Engine<'a> {
     geometry: ContactGeometry,
     /// The fixed step, s.
     dt_s: f64,
+    /// How a step is divided into substeps.
+    plan: SubstepPlan,
     /// Steps between two samples of the grid.
     steps_per_sample: u32,
     /// Steps that make the scenario's time bound.
@@ -95,6 +100,8 @@ struct Progress {
     redirection: Option<RedirectionWatch>,
     /// Impacts solved since the last whole step.
     impacts_in_step: u32,
+    /// RK4 substeps taken since the last whole step.
+    substeps_in_step: u32,
 }
 
 impl<'a> Engine<'a> {
@@ -122,6 +129,7 @@ impl<'a> Engine<'a> {
             model,
             geometry: ContactGeometry::new(scenario),
             dt_s: solver.dt_s,
+            plan: model.substep_plan(),
             steps_per_sample: solver.steps_per_sample(),
             max_steps: solver.max_steps(),
             stop_at_contact,
@@ -154,8 +162,10 @@ impl<'a> Engine<'a> {
                     state: &run.state,
                     model: &self.model,
                     impacts_in_step: run.impacts_in_step,
+                    substeps_in_step: run.substeps_in_step,
                 });
                 run.impacts_in_step = 0;
+                run.substeps_in_step = 0;
             }
             if let Some(end) = end {
                 break end;
@@ -192,6 +202,7 @@ impl<'a> Engine<'a> {
             barrier,
             redirection,
             impacts_in_step: 0,
+            substeps_in_step: 0,
         }
     }
 
@@ -208,8 +219,9 @@ impl<'a> Engine<'a> {
         let t_next = (run.step + 1) as f64 * self.dt_s;
         let h = t_next - run.t_s;
         if h > 0.0 {
-            self.model
-                .step_at(&mut run.state, run.t_s, h, run.step + 1)?;
+            run.substeps_in_step +=
+                self.model
+                    .advance(&mut run.state, run.t_s, h, run.step + 1, &self.plan)?;
         }
         let points = self.geometry.points(&self.model, &run.state);
         let first = run.contact.map(|c| c.point);
@@ -328,8 +340,13 @@ impl<'a> Engine<'a> {
             run.state = before;
             let partial = fraction * h;
             if partial > 0.0 {
-                self.model
-                    .step_at(&mut run.state, run.t_s, partial, run.step + 1)?;
+                run.substeps_in_step += self.model.advance(
+                    &mut run.state,
+                    run.t_s,
+                    partial,
+                    run.step + 1,
+                    &self.plan,
+                )?;
             }
             if k == refinements {
                 return Ok(partial);

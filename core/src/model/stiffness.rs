@@ -1,0 +1,414 @@
+//! The model's stiff modes, and how a whole step is divided so that RK4 stays stable on them.
+//!
+//! RK4 is stable while |lambda h| stays below about 2.8 for every mode lambda of the linearised
+//! model. The vehicle's own motion (body modes of 1-2 Hz, the steering's 4-8 Hz, the wheel hop
+//! at 12-18 Hz) is slow; what is fast is local and only fast in some states:
+//!
+//! | mode | rate, 1/s | fast when |
+//! |---|---|---|
+//! | the spin on its tread spring, omega_n = R0 sqrt(C_x / (sigma_x J_w)) | omega_n, 2 omega_n with the low-speed damping | always omega_n (200-400); doubled below [`wheel::LOW_SPEED_MPS`] |
+//! | the rolling resistance's smoothing, f Fz R0^2 / (V_rr J_w) | up to 7000 on soil at rest | the spin's peripheral speed within a few V_rr of 0 |
+//! | the brake's smoothing, T R0 / (V_b J_w) | about 950 | braking, the wheel near lock |
+//! | the tread's relaxation, V / sigma | 60-240 | at speed |
+//! | the tread's twist friction, |w_rel| / psi_min | up to 500 | the carrier turning fast about the ground normal |
+//! | the barrier's contact (spring, damper, friction) | 200-1200 | a corner at or near the face |
+//!
+//! [`Model::fastest_mode`] bounds every mode at its worst (three times the heaviest static
+//! load, a wheel at rest, full braking, the worst surface of the ground, the barrier touched):
+//! the static bound that [`Model::check_step`] holds the model to, and the most substeps a step
+//! takes. [`Model::local_rate_per_s`] bounds the same modes at the state the step starts from,
+//! looking ahead over the step ([`REACH_STEPS`] times the step at the state's own rates, loads
+//! times [`LOAD_MARGIN`]); [`Model::advance`] divides the step into the fewest equal RK4
+//! substeps that keep |lambda h_sub| within [`MAX_STABLE_RATE_DT`] for that bound, and never
+//! more than the static bound asks. At speed (no wheel near rest or lock, no corner near the
+//! face) one substep is the whole step; at rest, under locked braking or in contact the
+//! substeps are as short as the static bound has always made the whole step.
+//!
+//! The division is a pure function of the state at the step's start, computed with the same
+//! operations on every target, so a run stays a pure, bit-identical function of its inputs.
+//! The first substep's first stage is the derivative the estimate was read from (no extra
+//! evaluation). With one substep the step is exactly [`Model::step_at`], bit for bit.
+
+use glam::DMat3;
+
+use super::state::{quat, vec3, OMEGA, POS, SPIN, STEER_RATE, VEL};
+use super::{barrier, steering, wheel, Evaluation, Model, State, FL, FR, RL, STATE_LEN};
+use crate::error::Error;
+use crate::integrator;
+use crate::math;
+use crate::scenario::Steering;
+
+/// The largest |lambda dt| of the model's fastest mode accepted in one RK4 (sub)step: about half
+/// RK4's stability limit (2.8 on the imaginary axis, 2.8 on the real one). The fastest modes are
+/// stiff and well damped (the wheel spin on its tread, the rolling resistance and the brake near
+/// zero spin, the barrier's contact damper), so this bound keeps them stable with room for the
+/// brief peaks beyond the bounds' assumptions.
+pub const MAX_STABLE_RATE_DT: f64 = 1.5;
+
+/// How many steps ahead [`Model::local_rate_per_s`] looks at the state's own rates (spin
+/// acceleration, deflection rate, approach speed): twice the step, so a mode that the state
+/// would reach at constant rates within two steps counts as reached.
+pub const REACH_STEPS: f64 = 2.0;
+
+/// Factor on the loads [`Model::local_rate_per_s`] assumes over the step (a spin mode's rate
+/// goes with the load's square root, the rolling resistance's with the load).
+pub const LOAD_MARGIN: f64 = 1.5;
+
+/// Multiples of a smoothing speed (V_rr, V_b) within which a spin's tanh counts as steep: its
+/// slope sech^2 is below 1.4e-3 of its peak beyond 4.
+pub const SMOOTHING_REACH: f64 = 4.0;
+
+/// A corner this close to the barrier's face (m), or closer, counts as touching it.
+pub const CONTACT_REACH_M: f64 = 1e-3;
+
+/// The largest rate found so far and the field that sets it.
+#[derive(Debug, Clone, Copy)]
+struct Fastest {
+    rate_per_s: f64,
+    field: &'static str,
+}
+
+impl Fastest {
+    fn consider(&mut self, rate_per_s: f64, field: &'static str) {
+        if rate_per_s > self.rate_per_s || rate_per_s.is_nan() {
+            *self = Fastest { rate_per_s, field };
+        }
+    }
+}
+
+/// What [`Model::advance`] needs of the model's bounds, computed once per run
+/// ([`Model::substep_plan`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SubstepPlan {
+    /// The static bound of every mode ([`Model::fastest_mode`]), 1/s.
+    pub static_rate_per_s: f64,
+    /// The modes that do not depend on the state (wheel hop, steering, a tread off the
+    /// ground), 1/s: the least [`Model::local_rate_per_s`] returns.
+    pub floor_rate_per_s: f64,
+    /// The barrier's contact while a corner touches (0 without full contact), 1/s.
+    pub contact_rate_per_s: f64,
+    /// The largest rolling-resistance coefficient on the ground (the tyre's plus the worst
+    /// surface's).
+    pub rolling_resistance: f64,
+}
+
+impl SubstepPlan {
+    /// The substeps a step of `h_s` takes for a local bound `rate_per_s`: the fewest that keep
+    /// |lambda h_sub| within [`MAX_STABLE_RATE_DT`], at least 1 and at most what the static
+    /// bound asks for that step.
+    pub fn substeps(&self, rate_per_s: f64, h_s: f64) -> u32 {
+        let most = math::ceil(h_s * self.static_rate_per_s / MAX_STABLE_RATE_DT);
+        let wanted = math::ceil(h_s * rate_per_s / MAX_STABLE_RATE_DT);
+        // NaN compares false: a NaN bound takes the static count.
+        let n = if wanted < most { wanted } else { most };
+        if n >= 1.0 && n <= u16::MAX as f64 {
+            n as u32
+        } else if n > 1.0 {
+            u16::MAX as u32
+        } else {
+            1
+        }
+    }
+}
+
+impl Model {
+    /// The modes whose rate does not depend on the state: the wheel hop (tyre, spring and bump
+    /// stop on the unsprung mass, and their damping), the steering's (column, stop, damping,
+    /// friction band, the front treads' twist springs), a tread relaxing off the ground.
+    fn fixed_modes(&self, fastest: &mut Fastest) {
+        let t = &self.tyres;
+        let s = &self.suspension;
+        for c in &s.corners {
+            let k = t.vertical_rate_n_per_m + c.spring_rate_n_per_m + s.stop_rate_n_per_m;
+            let m = c.unsprung_mass_kg;
+            let damping = (t.vertical_damping_ns_per_m + c.damping_ns_per_m) / m;
+            let field = if c.steered {
+                "vehicle.front_unsprung_mass_kg"
+            } else {
+                "vehicle.rear_unsprung_mass_kg"
+            };
+            fastest.consider(math::sqrt(k / m), field);
+            fastest.consider(damping, field);
+        }
+        fastest.consider(
+            1.0 / wheel::AIRBORNE_RELAXATION_S,
+            "vehicle.tyre_lateral_relaxation_m",
+        );
+        let st = &self.steering;
+        if st.mode == Steering::Driven {
+            fastest.consider(
+                math::sqrt(st.column_stiffness_nm_per_rad / st.inertia_kgm2),
+                "vehicle.steering_inertia_kgm2",
+            );
+        }
+        if st.mode != Steering::Held {
+            let j = st.inertia_kgm2;
+            let field = "vehicle.steering_inertia_kgm2";
+            fastest.consider(math::sqrt(steering::STOP_RATE_NM_PER_RAD / j), field);
+            fastest.consider(st.damping_nms_per_rad / j, field);
+            fastest.consider(
+                st.friction_nm / (steering::FRICTION_NULL_BAND_RADPS * j),
+                field,
+            );
+            // The two front tyres' twist springs on the steering (k_eff <= k_psi).
+            fastest.consider(
+                math::sqrt(2.0 * t.torsional_stiffness_nm_per_rad / j),
+                field,
+            );
+        }
+    }
+
+    /// The largest rolling-resistance coefficient under any tyre: the tyre's plus the worst
+    /// added by a surface of the ground.
+    fn largest_rolling_resistance(&self) -> f64 {
+        let s = self.terrain.surfaces();
+        let added = if self.terrain.is_uniform() {
+            0.0
+        } else {
+            s.shoulder
+                .grip()
+                .rolling_resistance
+                .max(s.median.grip().rolling_resistance)
+        };
+        self.tyres.rolling_resistance + added
+    }
+
+    /// The barrier's contact rate (spring, damper, friction; 0 without full contact) and the
+    /// field that sets it.
+    fn contact_mode(&self) -> Fastest {
+        let mut fastest = Fastest {
+            rate_per_s: 0.0,
+            field: "post.contact",
+        };
+        if let Some(b) = &self.barrier {
+            let compliance = barrier::largest_corner_compliance_per_kg(self, b);
+            let [spring, damper, friction] =
+                b.fastest_rate_per_s(compliance, self.whole_vehicle.mass_kg);
+            fastest.consider(spring, "post.contact");
+            fastest.consider(damper, "post.contact");
+            fastest.consider(friction, "impact.impulse_ratio");
+        }
+        fastest
+    }
+
+    /// An upper estimate of the model's fastest rate |lambda| in any state, 1/s (module docs).
+    pub fn fastest_rate_per_s(&self) -> f64 {
+        self.fastest_mode().0
+    }
+
+    /// [`Model::fastest_rate_per_s`] and the vehicle field that sets it (for errors): every mode
+    /// of the module's table at its worst.
+    pub fn fastest_mode(&self) -> (f64, &'static str) {
+        let t = &self.tyres;
+        let mut fastest = Fastest {
+            rate_per_s: 0.0,
+            field: "",
+        };
+        self.fixed_modes(&mut fastest);
+        // Three times the heaviest static load: a hard landing; RK4's stability limit (2.8)
+        // leaves room for brief peaks beyond it.
+        let heaviest = self
+            .suspension
+            .corners
+            .iter()
+            .fold(0.0f64, |m, c| m.max(c.static_tyre_load_n));
+        let peak_load = 3.0 * heaviest;
+        let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
+        // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
+        let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
+        fastest.consider(2.0 * spin, "vehicle.wheel_spin_inertia_kgm2");
+        let rolling = self.largest_rolling_resistance() * peak_load * t.radius_m * t.radius_m
+            / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * t.spin_inertia_kgm2);
+        fastest.consider(rolling, "vehicle.wheel_spin_inertia_kgm2");
+        fastest.consider(
+            60.0 / t.lateral_relaxation_m,
+            "vehicle.tyre_lateral_relaxation_m",
+        );
+        fastest.consider(
+            60.0 / t.longitudinal_relaxation_m,
+            "vehicle.tyre_longitudinal_relaxation_m",
+        );
+        // The tread's twist (wheel.rs, "Bore torque"): its friction term at the largest carrier
+        // rate assumed and the shortest travel, plus its relaxation at V_low.
+        fastest.consider(
+            wheel::MAX_TWIST_RATE_RADPS / wheel::MIN_TWIST_TRAVEL_RAD
+                + wheel::LOW_SPEED_MPS / t.twist_relaxation_m,
+            "vehicle.tyre_vertical_rate_n_per_m",
+        );
+        let contact = self.contact_mode();
+        fastest.consider(contact.rate_per_s, contact.field);
+        if self.drive.brake_demand.is_some() {
+            // The brake near lock: T R_e / (V_b J_w) at full demand, R_e at most R0.
+            fastest.consider(self.brake_rate_per_s(), "vehicle.brake_torque_capacity_nm");
+        }
+        (fastest.rate_per_s, fastest.field)
+    }
+
+    /// The brake's rate on a wheel's spin near lock at full demand, T R0 / (V_b J_w), 1/s.
+    fn brake_rate_per_s(&self) -> f64 {
+        let torque = self.drive.brake_capacity_nm[FL].max(self.drive.brake_capacity_nm[RL]);
+        torque * self.tyres.radius_m / (wheel::BRAKE_SMOOTHING_MPS * self.tyres.spin_inertia_kgm2)
+    }
+
+    /// Checks that the model can be stepped at all: its fastest mode ([`Model::fastest_mode`])
+    /// must be resolvable by substeps no shorter than the smallest accepted step. A whole step
+    /// `dt_s` (within `solver.dt_s`'s range) beyond 1.5 / |lambda| is divided into substeps
+    /// ([`Model::advance`]). The error names the vehicle field that makes the mode that fast,
+    /// or `solver.dt_s` when `dt_s` is not a number.
+    pub fn check_step(&self, dt_s: f64) -> Result<(), Error> {
+        let (rate, field) = self.fastest_mode();
+        let max_dt = MAX_STABLE_RATE_DT / rate;
+        let (min_dt, max_step) = crate::scenario::DT_RANGE_S;
+        if max_dt.is_nan() || max_dt < min_dt {
+            return Err(Error::Inconsistent {
+                field,
+                reason: crate::limits::MODE_TOO_FAST_REASON,
+            });
+        }
+        if dt_s.is_nan() || !(min_dt..=max_step).contains(&dt_s) {
+            return Err(Error::OutOfRange {
+                field: "solver.dt_s",
+                value: dt_s,
+                min: min_dt,
+                max: max_step,
+            });
+        }
+        Ok(())
+    }
+
+    /// The bounds [`Model::advance`] divides a step by, computed once for a run.
+    pub fn substep_plan(&self) -> SubstepPlan {
+        let mut floor = Fastest {
+            rate_per_s: 0.0,
+            field: "",
+        };
+        self.fixed_modes(&mut floor);
+        SubstepPlan {
+            static_rate_per_s: self.fastest_rate_per_s(),
+            floor_rate_per_s: floor.rate_per_s,
+            contact_rate_per_s: self.contact_mode().rate_per_s,
+            rolling_resistance: self.largest_rolling_resistance(),
+        }
+    }
+
+    /// An upper estimate of the fastest rate |lambda| (1/s) over a step of `h_s` from `x`, whose
+    /// derivative is `dx` with the wheels `eval` (module docs): each state-dependent mode at the
+    /// loads times [`LOAD_MARGIN`], counted as soon as the state comes within [`REACH_STEPS`]
+    /// steps of where it is fast.
+    pub fn local_rate_per_s(
+        &self,
+        x: &[f64; STATE_LEN],
+        dx: &[f64; STATE_LEN],
+        eval: &Evaluation,
+        plan: &SubstepPlan,
+        h_s: f64,
+    ) -> f64 {
+        let t = &self.tyres;
+        let reach_s = REACH_STEPS * h_s;
+        let mut rate = plan.floor_rate_per_s;
+        let acceleration = vec3(dx, VEL).length();
+        let rot = DMat3::from_quat(quat(x));
+        let angular_acceleration = vec3(dx, OMEGA).length();
+        let steer_rate = math::abs(x[STEER_RATE]);
+        let steer_acceleration = math::abs(dx[STEER_RATE]);
+        let braking = self.drive.brake_demand.is_some();
+        for (i, out) in eval.wheels.iter().enumerate() {
+            let deflection_rate = math::abs(out.deflection_rate_mps);
+            let deflection = out.deflection_m + reach_s * deflection_rate;
+            if deflection <= 0.0 {
+                // Off the ground over the whole step: the airborne relaxation, in the floor.
+                continue;
+            }
+            let fz = LOAD_MARGIN
+                * (t.vertical_rate_n_per_m * deflection
+                    + t.vertical_damping_ns_per_m * deflection_rate);
+            let tread_rate = t.model.longitudinal_stiffness_n(fz) / t.longitudinal_relaxation_m;
+            let omega_n = t.radius_m * math::sqrt(tread_rate / t.spin_inertia_kgm2);
+            let [v_x, v_sy, v_sx] = out.slip_velocity_mps;
+            let rolling = math::abs(v_x);
+            let slowest_rolling = rolling - reach_s * acceleration;
+            // The spin's own damping, 1/s: the low-speed damping (critical), the rolling
+            // resistance's and the brake's smoothing near zero spin.
+            let mut damping = 0.0;
+            if slowest_rolling < wheel::LOW_SPEED_MPS {
+                damping += 2.0 * omega_n;
+            }
+            let slowest_spin =
+                t.radius_m * (math::abs(x[SPIN + i]) - reach_s * math::abs(dx[SPIN + i]));
+            let spin_inertia = t.spin_inertia_kgm2;
+            if slowest_spin < SMOOTHING_REACH * wheel::ROLLING_RESISTANCE_SMOOTHING_MPS {
+                damping += plan.rolling_resistance * fz * t.radius_m * t.radius_m
+                    / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * spin_inertia);
+            }
+            if braking && slowest_spin < SMOOTHING_REACH * wheel::BRAKE_SMOOTHING_MPS {
+                damping += self.brake_rate_per_s();
+            }
+            // The spin and the longitudinal tread, a 2 x 2 block [[-a, -R], [b, -c]]: its
+            // eigenvalues are at most max(a + c, sqrt(a c + omega_n^2)) in modulus.
+            let relax_x = math::sqrt(v_x * v_x + v_sx * v_sx) / t.longitudinal_relaxation_m;
+            let spin_mode =
+                (relax_x + damping).max(math::sqrt(relax_x * damping + omega_n * omega_n));
+            let relax_y = math::sqrt(v_x * v_x + v_sy * v_sy) / t.lateral_relaxation_m;
+            // The twist: its friction rate at the shortest travel, plus its relaxation.
+            let mut turning =
+                math::abs(out.carrier_normal_rate_radps) + reach_s * angular_acceleration;
+            if i == FL || i == FR {
+                turning += steer_rate + reach_s * steer_acceleration;
+            }
+            let twist = turning / wheel::MIN_TWIST_TRAVEL_RAD
+                + rolling.min(wheel::LOW_SPEED_MPS) / t.twist_relaxation_m;
+            rate = rate.max(spin_mode).max(relax_y).max(twist);
+        }
+        if let Some(b) = &self.barrier {
+            let p = vec3(x, POS);
+            let v = vec3(x, VEL);
+            let omega = vec3(x, OMEGA);
+            for r in b.corners_m {
+                let point = p + rot * r;
+                let approach = math::abs((v + rot * omega.cross(r)).y);
+                if b.penetration_m(point) + reach_s * approach + CONTACT_REACH_M > 0.0 {
+                    rate = rate.max(plan.contact_rate_per_s);
+                    break;
+                }
+            }
+        }
+        rate
+    }
+
+    /// Advances `state` from `t_s` by a whole step of `h_s`, divided into the substeps the state
+    /// asks for ([`Model::local_rate_per_s`], [`SubstepPlan::substeps`]); each substep is one
+    /// RK4 step with its quaternion renormalised, and `step` names a non-finite result. Returns
+    /// the substeps taken. With one substep this is [`Model::step_at`], bit for bit.
+    pub fn advance(
+        &self,
+        state: &mut State,
+        t_s: f64,
+        h_s: f64,
+        step: u32,
+        plan: &SubstepPlan,
+    ) -> Result<u32, Error> {
+        let mut k1 = [0.0; STATE_LEN];
+        let eval = self.derivative_at(t_s, &state.0, &mut k1);
+        let rate = self.local_rate_per_s(&state.0, &k1, &eval, plan, h_s);
+        let n = plan.substeps(rate, h_s);
+        let sub = h_s / n as f64;
+        for k in 0..n {
+            let t = t_s + k as f64 * sub;
+            if k > 0 {
+                self.derivative_at(t, &state.0, &mut k1);
+            }
+            integrator::rk4_step_from(
+                |t, x, dx| {
+                    self.derivative_at(t, x, dx);
+                },
+                t,
+                sub,
+                &mut state.0,
+                &k1,
+            );
+            integrator::check_finite(&state.0, step)?;
+            state.renormalise();
+        }
+        Ok(n)
+    }
+}
