@@ -434,19 +434,7 @@ impl Terrain {
         if y_m.is_nan() {
             return f64::NAN;
         }
-        let mut z = self.sharp_height_m(y_m);
-        let l = self.rounding_m;
-        if l > 0.0 {
-            let half_l = 0.5 * l;
-            for (y_i, ds) in self.breaks_and_changes() {
-                let a = math::abs(y_m - y_i);
-                if a < half_l {
-                    let r = half_l - a;
-                    z += ds * (r * r / (2.0 * l));
-                }
-            }
-        }
-        z
+        self.height_and_slope(y_m).0
     }
 
     /// Lateral slope dz/dy of the ground at (x, y) (dz/dx is 0).
@@ -454,24 +442,66 @@ impl Terrain {
         if y_m.is_nan() {
             return f64::NAN;
         }
-        let l = self.rounding_m;
+        self.height_and_slope(y_m).1
+    }
+
+    /// Height z and slope dz/dy at a y that is not NaN, in one pass over the breaks.
+    ///
+    /// Each value takes the operations of the module docs' formulas in the same order as if it
+    /// were computed alone: z is the sharp height plus each blend's lift in increasing y, dz/dy
+    /// the sum of ds_i times the break's fraction in increasing y from 0. Only the loop and
+    /// y - y_i (with its absolute value) are shared.
+    ///
+    /// Far from a break (|y - y_i| >= L/2, the usual case) the fraction
+    /// clamp((y - y_i) / L + 1/2, 0, 1) is taken as exactly 1 (y > y_i) or 0, without the
+    /// division. That is the clamp's own result whenever L/2 is exact (`0.5 * L` not rounded,
+    /// checked as `2 (0.5 L) = L`): with u = y - y_i, u >= L/2 means u / L >= 1/2 exactly, so
+    /// its rounding is not below 1/2 (1/2 is a double and rounding is monotone) and the clamp
+    /// gives 1; likewise u <= -L/2 gives a sum of at most +0 and the clamp +0. ds_i * 1 = ds_i
+    /// and ds_i * 0 = +-0, so each term is the same bits as the formula's. Only a subnormal L
+    /// (below 4.5e-308 m) can make 0.5 L inexact; it then takes the formula every time.
+    #[inline]
+    fn height_and_slope(&self, y_m: f64) -> (f64, f64) {
+        let mut z = self.sharp_height_m(y_m);
         let mut s = 0.0;
-        // Summed in increasing y, so that outside the blends the sum is exactly 0, -1/N_f or
+        let l = self.rounding_m;
+        // Summed in increasing y, so that outside the blends the slope is exactly 0, -1/N_f or
         // +1/N (the changes cancel in pairs).
-        for (y_i, ds) in self.breaks_and_changes() {
-            let u = y_m - y_i;
-            let fraction = if l > 0.0 {
-                (u / l + 0.5).clamp(0.0, 1.0)
-            } else if u > 0.0 {
-                1.0
-            } else if u < 0.0 {
-                0.0
-            } else {
-                0.5
-            };
-            s += ds * fraction;
+        if l > 0.0 {
+            let half_l = 0.5 * l;
+            let half_exact = 2.0 * half_l == l;
+            for (y_i, ds) in self.breaks_and_changes() {
+                let u = y_m - y_i;
+                let a = math::abs(u);
+                let fraction = if a < half_l {
+                    let r = half_l - a;
+                    z += ds * (r * r / (2.0 * l));
+                    (u / l + 0.5).clamp(0.0, 1.0)
+                } else if half_exact {
+                    if u > 0.0 {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                } else {
+                    (u / l + 0.5).clamp(0.0, 1.0)
+                };
+                s += ds * fraction;
+            }
+        } else {
+            for (y_i, ds) in self.breaks_and_changes() {
+                let u = y_m - y_i;
+                let fraction = if u > 0.0 {
+                    1.0
+                } else if u < 0.0 {
+                    0.0
+                } else {
+                    0.5
+                };
+                s += ds * fraction;
+            }
         }
-        s
+        (z, s)
     }
 
     /// The ground's gradient (dz/dx, dz/dy) at (x, y).
@@ -486,10 +516,14 @@ impl Terrain {
 
     /// Height, slope and normal at (x, y) in one call.
     #[cfg_attr(feature = "profile", inline(never))]
-    pub fn sample(&self, x_m: f64, y_m: f64) -> GroundSample {
-        let dz_dy = self.slope_dz_dy(x_m, y_m);
+    pub fn sample(&self, _x_m: f64, y_m: f64) -> GroundSample {
+        let (height_m, dz_dy) = if y_m.is_nan() {
+            (f64::NAN, f64::NAN)
+        } else {
+            self.height_and_slope(y_m)
+        };
         GroundSample {
-            height_m: self.height_m(x_m, y_m),
+            height_m,
             dz_dy,
             normal: normal_of_slope(dz_dy),
         }
@@ -508,4 +542,177 @@ impl Terrain {
 fn normal_of_slope(s: f64) -> DVec3 {
     let inv = 1.0 / math::sqrt(1.0 + s * s);
     DVec3::new(0.0, -s * inv, inv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The height as computed before the one-pass [`Terrain::sample`]: its own loop over the
+    /// breaks (the reference the one pass must match bit for bit).
+    fn two_pass_height_m(t: &Terrain, y_m: f64) -> f64 {
+        if y_m.is_nan() {
+            return f64::NAN;
+        }
+        let mut z = t.sharp_height_m(y_m);
+        let l = t.rounding_m;
+        if l > 0.0 {
+            let half_l = 0.5 * l;
+            for (y_i, ds) in t.breaks_and_changes() {
+                let a = math::abs(y_m - y_i);
+                if a < half_l {
+                    let r = half_l - a;
+                    z += ds * (r * r / (2.0 * l));
+                }
+            }
+        }
+        z
+    }
+
+    /// The slope as computed before the one-pass [`Terrain::sample`]: its own loop, the
+    /// clamped fraction at every break.
+    fn two_pass_slope_dz_dy(t: &Terrain, y_m: f64) -> f64 {
+        if y_m.is_nan() {
+            return f64::NAN;
+        }
+        let l = t.rounding_m;
+        let mut s = 0.0;
+        for (y_i, ds) in t.breaks_and_changes() {
+            let u = y_m - y_i;
+            let fraction = if l > 0.0 {
+                (u / l + 0.5).clamp(0.0, 1.0)
+            } else if u > 0.0 {
+                1.0
+            } else if u < 0.0 {
+                0.0
+            } else {
+                0.5
+            };
+            s += ds * fraction;
+        }
+        s
+    }
+
+    fn bits(v: DVec3) -> [u64; 3] {
+        [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
+    }
+
+    /// `sample`, `height_m`, `slope_dz_dy` and `normal` at y against the two-pass reference,
+    /// bit for bit; returns how many of the four breaks y is inside the blend of.
+    fn check_at(t: &Terrain, y: f64) -> usize {
+        let g = t.sample(0.0, y);
+        let z = two_pass_height_m(t, y);
+        let s = two_pass_slope_dz_dy(t, y);
+        let n = normal_of_slope(s);
+        assert_eq!(g.height_m.to_bits(), z.to_bits(), "sample height at {y}");
+        assert_eq!(g.dz_dy.to_bits(), s.to_bits(), "sample slope at {y}");
+        assert_eq!(bits(g.normal), bits(n), "sample normal at {y}");
+        assert_eq!(t.height_m(0.0, y).to_bits(), z.to_bits(), "height_m at {y}");
+        assert_eq!(
+            t.slope_dz_dy(0.0, y).to_bits(),
+            s.to_bits(),
+            "slope_dz_dy at {y}"
+        );
+        assert_eq!(bits(t.normal(0.0, y)), bits(n), "normal at {y}");
+        t.breaks_and_changes()
+            .filter(|&(y_i, _)| math::abs(y - y_i) < 0.5 * t.rounding_m)
+            .count()
+    }
+
+    /// A dense grid across every break and its blend (2 L each side, 4 001 points), the blend's
+    /// ends and their neighbouring doubles, the whole section at 1 cm, and y far away, infinite
+    /// or NaN. Returns the points checked inside a blend.
+    fn check_everywhere(t: &Terrain) -> usize {
+        let l = t.rounding_m;
+        let span = if l > 0.0 { 2.0 * l } else { 1.0 };
+        let mut inside = 0;
+        for y_i in t.geometry.breaks_up_y_m {
+            for k in -2000..=2000 {
+                inside += check_at(t, y_i + span * f64::from(k) / 2000.0);
+            }
+            for end in [y_i - 0.5 * l, y_i, y_i + 0.5 * l] {
+                let mut down = end;
+                let mut up = end;
+                for _ in 0..4 {
+                    inside += check_at(t, down) + check_at(t, up);
+                    down = down.next_down();
+                    up = up.next_up();
+                }
+            }
+        }
+        // From -W to +W (W at most 200 m, so n at most 20 000).
+        let n = (t.params.width_m * 100.0) as i32;
+        for k in -n..=n {
+            inside += check_at(t, f64::from(k) * 0.01);
+        }
+        for y in [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            1e300,
+            -1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            inside += check_at(t, y);
+        }
+        let g = t.sample(0.0, f64::NAN);
+        assert!(g.height_m.is_nan() && g.dz_dy.is_nan(), "NaN in, NaN out");
+        assert!(
+            g.normal.y.is_nan() && g.normal.z.is_nan(),
+            "NaN normal (x is 0)"
+        );
+        check_at(t, f64::NAN);
+        inside
+    }
+
+    #[test]
+    fn one_pass_gives_the_two_passes_bits() {
+        let flat_bottom = MedianParams::symmetric(22.86, 1.905, 4.0);
+        let shallow = MedianParams {
+            width_m: 10.0,
+            depth_m: 0.2,
+            slope: 4.0,
+            far_slope: 2.0,
+            barrier: false,
+            barrier_offset_m: 0.0,
+        };
+        let cases = [
+            (MedianParams::PAPER, SLOPE_BREAK_ROUNDING_M),
+            (flat_bottom, 0.0),
+            (flat_bottom, SLOPE_BREAK_ROUNDING_M),
+            // Blends that overlap (a slope's run shorter than L), and an L that is no
+            // binary fraction.
+            (shallow, SLOPE_BREAK_ROUNDING_M),
+            (shallow, 0.7),
+            (
+                MedianParams::symmetric(22.86, 0.0, 6.0),
+                SLOPE_BREAK_ROUNDING_M,
+            ),
+        ];
+        for (p, l) in cases {
+            let t = Terrain::with_rounding(&p, l).unwrap();
+            let inside = check_everywhere(&t);
+            if l > 0.0 {
+                // The grid did reach inside the blends, not only the skipped outside.
+                assert!(inside > 4000, "{p:?} L {l}: {inside} points in a blend");
+            }
+        }
+    }
+
+    #[test]
+    fn one_pass_gives_the_two_passes_bits_for_a_subnormal_rounding() {
+        // 0.5 L is not exact here (it underflows to 0, or rounds): the far-from-a-break shortcut
+        // must not be taken, and the clamp's fraction (1/2 at a break) is kept.
+        for l in [f64::from_bits(1), f64::from_bits(3)] {
+            let t = Terrain::with_rounding(&MedianParams::PAPER, l).unwrap();
+            check_everywhere(&t);
+            for y_i in t.geometry.breaks_up_y_m {
+                let s = t.slope_dz_dy(0.0, y_i);
+                assert_eq!(s.to_bits(), two_pass_slope_dz_dy(&t, y_i).to_bits());
+            }
+        }
+    }
 }
