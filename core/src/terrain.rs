@@ -228,6 +228,11 @@ struct Geometry {
     breaks_up_y_m: [f64; 4],
     /// Change of dz/dy crossing each break in increasing y: -1/N_f, +1/N_f, +1/N, -1/N.
     slope_changes_up: [f64; 4],
+    /// dz/dy outside every blend with k breaks below y (k = 0..4): the sum of
+    /// [`Terrain::slope_dz_dy`] there, its operations in its order, done once.
+    slope_past: [f64; 5],
+    /// The normal of each slope of `slope_past`.
+    normal_past: [DVec3; 5],
     /// W - (N + N_f) D, not below 0, m.
     bottom_width_m: f64,
 }
@@ -282,9 +287,24 @@ impl Geometry {
                 max: entry_toe,
             });
         }
+        let slope_changes_up = [-1.0 / nf, 1.0 / nf, 1.0 / n, -1.0 / n];
+        let mut slope_past = [0.0; 5];
+        let mut normal_past = [DVec3::Z; 5];
+        for k in 0..5 {
+            // Terrain::height_and_slope's sum with fraction 1 for the k breaks below and 0
+            // above: s + ds * 0 is s (s is never -0), so the terms above are left out.
+            let mut sum = 0.0;
+            for ds in slope_changes_up.iter().take(k) {
+                sum += ds * 1.0;
+            }
+            slope_past[k] = sum;
+            normal_past[k] = normal_of_slope(sum);
+        }
         Ok(Geometry {
             breaks_up_y_m: [-half, far_toe, entry_toe, half],
-            slope_changes_up: [-1.0 / nf, 1.0 / nf, 1.0 / n, -1.0 / n],
+            slope_changes_up,
+            slope_past,
+            normal_past,
             bottom_width_m,
         })
     }
@@ -458,50 +478,92 @@ impl Terrain {
     /// checked as `2 (0.5 L) = L`): with u = y - y_i, u >= L/2 means u / L >= 1/2 exactly, so
     /// its rounding is not below 1/2 (1/2 is a double and rounding is monotone) and the clamp
     /// gives 1; likewise u <= -L/2 gives a sum of at most +0 and the clamp +0. ds_i * 1 = ds_i
-    /// and ds_i * 0 = +-0, so each term is the same bits as the formula's. Only a subnormal L
-    /// (below 4.5e-308 m) can make 0.5 L inexact; it then takes the formula every time.
+    /// and ds_i * 0 = +-0, so each term is the same bits as the formula's. Only an L below
+    /// 4.5e-308 m (2 f64::MIN_POSITIVE) can make 0.5 L inexact; it then takes the formula every
+    /// time.
     #[inline]
     fn height_and_slope(&self, y_m: f64) -> (f64, f64) {
+        let g = self.sample_not_nan(y_m);
+        (g.height_m, g.dz_dy)
+    }
+
+    /// [`Terrain::sample`] at a y that is not NaN (see [`Terrain::height_and_slope`]).
+    ///
+    /// Outside every blend (|y - y_i| >= L/2 for all four breaks, with L/2 exact), z is the
+    /// sharp height (no blend term is added), and dz/dy and the normal are those of the segment,
+    /// taken from `slope_past` / `normal_past` by the number k of breaks below y: the same bits,
+    /// since the fraction is 1 exactly for those k breaks and 0 for the others (above), and
+    /// the breaks are sorted, so that y - y_i (rounded, hence monotone in y_i) is positive for
+    /// the first k only. Adding ds_i * 0 = +-0 leaves a sum that is not -0 as it is, and the
+    /// sum starts at +0 and, being a sum of doubles, reaches 0 only as +0.
+    #[inline]
+    fn sample_not_nan(&self, y_m: f64) -> GroundSample {
         let mut z = self.sharp_height_m(y_m);
-        let mut s = 0.0;
         let l = self.rounding_m;
+        let b = self.geometry.breaks_up_y_m;
+        let ds = self.geometry.slope_changes_up;
+        let u = [y_m - b[0], y_m - b[1], y_m - b[2], y_m - b[3]];
+        let mut s = 0.0;
         // Summed in increasing y, so that outside the blends the slope is exactly 0, -1/N_f or
         // +1/N (the changes cancel in pairs).
         if l > 0.0 {
             let half_l = 0.5 * l;
             let half_exact = 2.0 * half_l == l;
-            for (y_i, ds) in self.breaks_and_changes() {
-                let u = y_m - y_i;
-                let a = math::abs(u);
-                let fraction = if a < half_l {
-                    let r = half_l - a;
-                    z += ds * (r * r / (2.0 * l));
-                    (u / l + 0.5).clamp(0.0, 1.0)
+            let a = [
+                math::abs(u[0]),
+                math::abs(u[1]),
+                math::abs(u[2]),
+                math::abs(u[3]),
+            ];
+            if half_exact && a[0] >= half_l && a[1] >= half_l && a[2] >= half_l && a[3] >= half_l {
+                let k = usize::from(u[0] > 0.0)
+                    + usize::from(u[1] > 0.0)
+                    + usize::from(u[2] > 0.0)
+                    + usize::from(u[3] > 0.0);
+                if let (Some(&dz_dy), Some(&normal)) = (
+                    self.geometry.slope_past.get(k),
+                    self.geometry.normal_past.get(k),
+                ) {
+                    return GroundSample {
+                        height_m: z,
+                        dz_dy,
+                        normal,
+                    };
+                }
+            }
+            for i in 0..4 {
+                let fraction = if a[i] < half_l {
+                    let r = half_l - a[i];
+                    z += ds[i] * (r * r / (2.0 * l));
+                    (u[i] / l + 0.5).clamp(0.0, 1.0)
                 } else if half_exact {
-                    if u > 0.0 {
+                    if u[i] > 0.0 {
                         1.0
                     } else {
                         0.0
                     }
                 } else {
-                    (u / l + 0.5).clamp(0.0, 1.0)
+                    (u[i] / l + 0.5).clamp(0.0, 1.0)
                 };
-                s += ds * fraction;
+                s += ds[i] * fraction;
             }
         } else {
-            for (y_i, ds) in self.breaks_and_changes() {
-                let u = y_m - y_i;
-                let fraction = if u > 0.0 {
+            for i in 0..4 {
+                let fraction = if u[i] > 0.0 {
                     1.0
-                } else if u < 0.0 {
+                } else if u[i] < 0.0 {
                     0.0
                 } else {
                     0.5
                 };
-                s += ds * fraction;
+                s += ds[i] * fraction;
             }
         }
-        (z, s)
+        GroundSample {
+            height_m: z,
+            dz_dy: s,
+            normal: normal_of_slope(s),
+        }
     }
 
     /// The ground's gradient (dz/dx, dz/dy) at (x, y).
@@ -517,24 +579,14 @@ impl Terrain {
     /// Height, slope and normal at (x, y) in one call.
     #[cfg_attr(feature = "profile", inline(never))]
     pub fn sample(&self, _x_m: f64, y_m: f64) -> GroundSample {
-        let (height_m, dz_dy) = if y_m.is_nan() {
-            (f64::NAN, f64::NAN)
-        } else {
-            self.height_and_slope(y_m)
-        };
-        GroundSample {
-            height_m,
-            dz_dy,
-            normal: normal_of_slope(dz_dy),
+        if y_m.is_nan() {
+            return GroundSample {
+                height_m: f64::NAN,
+                dz_dy: f64::NAN,
+                normal: normal_of_slope(f64::NAN),
+            };
         }
-    }
-
-    /// The breaks and slope changes in increasing y.
-    fn breaks_and_changes(&self) -> impl Iterator<Item = (f64, f64)> {
-        self.geometry
-            .breaks_up_y_m
-            .into_iter()
-            .zip(self.geometry.slope_changes_up)
+        self.sample_not_nan(y_m)
     }
 }
 
@@ -548,6 +600,14 @@ fn normal_of_slope(s: f64) -> DVec3 {
 mod tests {
     use super::*;
 
+    /// The breaks and slope changes in increasing y.
+    fn breaks_and_changes(t: &Terrain) -> impl Iterator<Item = (f64, f64)> {
+        t.geometry
+            .breaks_up_y_m
+            .into_iter()
+            .zip(t.geometry.slope_changes_up)
+    }
+
     /// The height as computed before the one-pass [`Terrain::sample`]: its own loop over the
     /// breaks (the reference the one pass must match bit for bit).
     fn two_pass_height_m(t: &Terrain, y_m: f64) -> f64 {
@@ -558,7 +618,7 @@ mod tests {
         let l = t.rounding_m;
         if l > 0.0 {
             let half_l = 0.5 * l;
-            for (y_i, ds) in t.breaks_and_changes() {
+            for (y_i, ds) in breaks_and_changes(t) {
                 let a = math::abs(y_m - y_i);
                 if a < half_l {
                     let r = half_l - a;
@@ -577,7 +637,7 @@ mod tests {
         }
         let l = t.rounding_m;
         let mut s = 0.0;
-        for (y_i, ds) in t.breaks_and_changes() {
+        for (y_i, ds) in breaks_and_changes(t) {
             let u = y_m - y_i;
             let fraction = if l > 0.0 {
                 (u / l + 0.5).clamp(0.0, 1.0)
@@ -614,7 +674,7 @@ mod tests {
             "slope_dz_dy at {y}"
         );
         assert_eq!(bits(t.normal(0.0, y)), bits(n), "normal at {y}");
-        t.breaks_and_changes()
+        breaks_and_changes(t)
             .filter(|&(y_i, _)| math::abs(y - y_i) < 0.5 * t.rounding_m)
             .count()
     }
