@@ -228,6 +228,11 @@ struct Geometry {
     breaks_up_y_m: [f64; 4],
     /// Change of dz/dy crossing each break in increasing y: -1/N_f, +1/N_f, +1/N, -1/N.
     slope_changes_up: [f64; 4],
+    /// dz/dy outside every blend with k breaks below y (k = 0..4): the sum of
+    /// [`Terrain::slope_dz_dy`] there, its operations in its order, done once.
+    slope_past: [f64; 5],
+    /// The normal of each slope of `slope_past`.
+    normal_past: [DVec3; 5],
     /// W - (N + N_f) D, not below 0, m.
     bottom_width_m: f64,
 }
@@ -282,9 +287,24 @@ impl Geometry {
                 max: entry_toe,
             });
         }
+        let slope_changes_up = [-1.0 / nf, 1.0 / nf, 1.0 / n, -1.0 / n];
+        let mut slope_past = [0.0; 5];
+        let mut normal_past = [DVec3::Z; 5];
+        for k in 0..5 {
+            // Terrain::height_and_slope's sum with fraction 1 for the k breaks below and 0
+            // above: s + ds * 0 is s (s is never -0), so the terms above are left out.
+            let mut sum = 0.0;
+            for ds in slope_changes_up.iter().take(k) {
+                sum += ds * 1.0;
+            }
+            slope_past[k] = sum;
+            normal_past[k] = normal_of_slope(sum);
+        }
         Ok(Geometry {
             breaks_up_y_m: [-half, far_toe, entry_toe, half],
-            slope_changes_up: [-1.0 / nf, 1.0 / nf, 1.0 / n, -1.0 / n],
+            slope_changes_up,
+            slope_past,
+            normal_past,
             bottom_width_m,
         })
     }
@@ -434,11 +454,171 @@ impl Terrain {
         if y_m.is_nan() {
             return f64::NAN;
         }
+        self.height_and_slope(y_m).0
+    }
+
+    /// Lateral slope dz/dy of the ground at (x, y) (dz/dx is 0).
+    pub fn slope_dz_dy(&self, _x_m: f64, y_m: f64) -> f64 {
+        if y_m.is_nan() {
+            return f64::NAN;
+        }
+        self.height_and_slope(y_m).1
+    }
+
+    /// Height z and slope dz/dy at a y that is not NaN, in one pass over the breaks.
+    ///
+    /// Each value takes the operations of the module docs' formulas in the same order as if it
+    /// were computed alone: z is the sharp height plus each blend's lift in increasing y, dz/dy
+    /// the sum of ds_i times the break's fraction in increasing y from 0. Only the loop and
+    /// y - y_i (with its absolute value) are shared.
+    ///
+    /// Far from a break (|y - y_i| >= L/2, the usual case) the fraction
+    /// clamp((y - y_i) / L + 1/2, 0, 1) is taken as exactly 1 (y > y_i) or 0, without the
+    /// division. That is the clamp's own result whenever L/2 is exact (`0.5 * L` not rounded,
+    /// checked as `2 (0.5 L) = L`): with u = y - y_i, u >= L/2 means u / L >= 1/2 exactly, so
+    /// its rounding is not below 1/2 (1/2 is a double and rounding is monotone) and the clamp
+    /// gives 1; likewise u <= -L/2 gives a sum of at most +0 and the clamp +0. ds_i * 1 = ds_i
+    /// and ds_i * 0 = +-0, so each term is the same bits as the formula's. Only an L below
+    /// 4.5e-308 m (2 f64::MIN_POSITIVE) can make 0.5 L inexact; it then takes the formula every
+    /// time.
+    #[inline]
+    fn height_and_slope(&self, y_m: f64) -> (f64, f64) {
+        let g = self.sample_not_nan(y_m);
+        (g.height_m, g.dz_dy)
+    }
+
+    /// [`Terrain::sample`] at a y that is not NaN (see [`Terrain::height_and_slope`]).
+    ///
+    /// Outside every blend (|y - y_i| >= L/2 for all four breaks, with L/2 exact), z is the
+    /// sharp height (no blend term is added), and dz/dy and the normal are those of the segment,
+    /// taken from `slope_past` / `normal_past` by the number k of breaks below y: the same bits,
+    /// since the fraction is 1 exactly for those k breaks and 0 for the others (above), and
+    /// the breaks are sorted, so that y - y_i (rounded, hence monotone in y_i) is positive for
+    /// the first k only. Adding ds_i * 0 = +-0 leaves a sum that is not -0 as it is, and the
+    /// sum starts at +0 and, being a sum of doubles, reaches 0 only as +0.
+    #[inline]
+    fn sample_not_nan(&self, y_m: f64) -> GroundSample {
         let mut z = self.sharp_height_m(y_m);
         let l = self.rounding_m;
+        let b = self.geometry.breaks_up_y_m;
+        let ds = self.geometry.slope_changes_up;
+        let u = [y_m - b[0], y_m - b[1], y_m - b[2], y_m - b[3]];
+        let mut s = 0.0;
+        // Summed in increasing y, so that outside the blends the slope is exactly 0, -1/N_f or
+        // +1/N (the changes cancel in pairs).
         if l > 0.0 {
             let half_l = 0.5 * l;
-            for (y_i, ds) in self.breaks_and_changes() {
+            let half_exact = 2.0 * half_l == l;
+            let a = [
+                math::abs(u[0]),
+                math::abs(u[1]),
+                math::abs(u[2]),
+                math::abs(u[3]),
+            ];
+            if half_exact && a[0] >= half_l && a[1] >= half_l && a[2] >= half_l && a[3] >= half_l {
+                let k = usize::from(u[0] > 0.0)
+                    + usize::from(u[1] > 0.0)
+                    + usize::from(u[2] > 0.0)
+                    + usize::from(u[3] > 0.0);
+                if let (Some(&dz_dy), Some(&normal)) = (
+                    self.geometry.slope_past.get(k),
+                    self.geometry.normal_past.get(k),
+                ) {
+                    return GroundSample {
+                        height_m: z,
+                        dz_dy,
+                        normal,
+                    };
+                }
+            }
+            for i in 0..4 {
+                let fraction = if a[i] < half_l {
+                    let r = half_l - a[i];
+                    z += ds[i] * (r * r / (2.0 * l));
+                    (u[i] / l + 0.5).clamp(0.0, 1.0)
+                } else if half_exact {
+                    if u[i] > 0.0 {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                } else {
+                    (u[i] / l + 0.5).clamp(0.0, 1.0)
+                };
+                s += ds[i] * fraction;
+            }
+        } else {
+            for i in 0..4 {
+                let fraction = if u[i] > 0.0 {
+                    1.0
+                } else if u[i] < 0.0 {
+                    0.0
+                } else {
+                    0.5
+                };
+                s += ds[i] * fraction;
+            }
+        }
+        GroundSample {
+            height_m: z,
+            dz_dy: s,
+            normal: normal_of_slope(s),
+        }
+    }
+
+    /// The ground's gradient (dz/dx, dz/dy) at (x, y).
+    pub fn gradient(&self, x_m: f64, y_m: f64) -> glam::DVec2 {
+        glam::DVec2::new(0.0, self.slope_dz_dy(x_m, y_m))
+    }
+
+    /// Unit normal of the ground at (x, y), pointing up: (0, -dz/dy, 1) / sqrt(1 + (dz/dy)^2).
+    pub fn normal(&self, x_m: f64, y_m: f64) -> DVec3 {
+        normal_of_slope(self.slope_dz_dy(x_m, y_m))
+    }
+
+    /// Height, slope and normal at (x, y) in one call.
+    #[cfg_attr(feature = "profile", inline(never))]
+    pub fn sample(&self, _x_m: f64, y_m: f64) -> GroundSample {
+        if y_m.is_nan() {
+            return GroundSample {
+                height_m: f64::NAN,
+                dz_dy: f64::NAN,
+                normal: normal_of_slope(f64::NAN),
+            };
+        }
+        self.sample_not_nan(y_m)
+    }
+}
+
+/// The upward unit normal of a ground whose only slope is dz/dy = `s`.
+fn normal_of_slope(s: f64) -> DVec3 {
+    let inv = 1.0 / math::sqrt(1.0 + s * s);
+    DVec3::new(0.0, -s * inv, inv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The breaks and slope changes in increasing y.
+    fn breaks_and_changes(t: &Terrain) -> impl Iterator<Item = (f64, f64)> {
+        t.geometry
+            .breaks_up_y_m
+            .into_iter()
+            .zip(t.geometry.slope_changes_up)
+    }
+
+    /// The height as computed before the one-pass [`Terrain::sample`]: its own loop over the
+    /// breaks (the reference the one pass must match bit for bit).
+    fn two_pass_height_m(t: &Terrain, y_m: f64) -> f64 {
+        if y_m.is_nan() {
+            return f64::NAN;
+        }
+        let mut z = t.sharp_height_m(y_m);
+        let l = t.rounding_m;
+        if l > 0.0 {
+            let half_l = 0.5 * l;
+            for (y_i, ds) in breaks_and_changes(t) {
                 let a = math::abs(y_m - y_i);
                 if a < half_l {
                     let r = half_l - a;
@@ -449,16 +629,15 @@ impl Terrain {
         z
     }
 
-    /// Lateral slope dz/dy of the ground at (x, y) (dz/dx is 0).
-    pub fn slope_dz_dy(&self, _x_m: f64, y_m: f64) -> f64 {
+    /// The slope as computed before the one-pass [`Terrain::sample`]: its own loop, the
+    /// clamped fraction at every break.
+    fn two_pass_slope_dz_dy(t: &Terrain, y_m: f64) -> f64 {
         if y_m.is_nan() {
             return f64::NAN;
         }
-        let l = self.rounding_m;
+        let l = t.rounding_m;
         let mut s = 0.0;
-        // Summed in increasing y, so that outside the blends the sum is exactly 0, -1/N_f or
-        // +1/N (the changes cancel in pairs).
-        for (y_i, ds) in self.breaks_and_changes() {
+        for (y_i, ds) in breaks_and_changes(t) {
             let u = y_m - y_i;
             let fraction = if l > 0.0 {
                 (u / l + 0.5).clamp(0.0, 1.0)
@@ -474,38 +653,126 @@ impl Terrain {
         s
     }
 
-    /// The ground's gradient (dz/dx, dz/dy) at (x, y).
-    pub fn gradient(&self, x_m: f64, y_m: f64) -> glam::DVec2 {
-        glam::DVec2::new(0.0, self.slope_dz_dy(x_m, y_m))
+    fn bits(v: DVec3) -> [u64; 3] {
+        [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
     }
 
-    /// Unit normal of the ground at (x, y), pointing up: (0, -dz/dy, 1) / sqrt(1 + (dz/dy)^2).
-    pub fn normal(&self, x_m: f64, y_m: f64) -> DVec3 {
-        normal_of_slope(self.slope_dz_dy(x_m, y_m))
+    /// `sample`, `height_m`, `slope_dz_dy` and `normal` at y against the two-pass reference,
+    /// bit for bit; returns how many of the four breaks y is inside the blend of.
+    fn check_at(t: &Terrain, y: f64) -> usize {
+        let g = t.sample(0.0, y);
+        let z = two_pass_height_m(t, y);
+        let s = two_pass_slope_dz_dy(t, y);
+        let n = normal_of_slope(s);
+        assert_eq!(g.height_m.to_bits(), z.to_bits(), "sample height at {y}");
+        assert_eq!(g.dz_dy.to_bits(), s.to_bits(), "sample slope at {y}");
+        assert_eq!(bits(g.normal), bits(n), "sample normal at {y}");
+        assert_eq!(t.height_m(0.0, y).to_bits(), z.to_bits(), "height_m at {y}");
+        assert_eq!(
+            t.slope_dz_dy(0.0, y).to_bits(),
+            s.to_bits(),
+            "slope_dz_dy at {y}"
+        );
+        assert_eq!(bits(t.normal(0.0, y)), bits(n), "normal at {y}");
+        breaks_and_changes(t)
+            .filter(|&(y_i, _)| math::abs(y - y_i) < 0.5 * t.rounding_m)
+            .count()
     }
 
-    /// Height, slope and normal at (x, y) in one call.
-    #[cfg_attr(feature = "profile", inline(never))]
-    pub fn sample(&self, x_m: f64, y_m: f64) -> GroundSample {
-        let dz_dy = self.slope_dz_dy(x_m, y_m);
-        GroundSample {
-            height_m: self.height_m(x_m, y_m),
-            dz_dy,
-            normal: normal_of_slope(dz_dy),
+    /// A dense grid across every break and its blend (2 L each side, 4 001 points), the blend's
+    /// ends and their neighbouring doubles, the whole section at 1 cm, and y far away, infinite
+    /// or NaN. Returns the points checked inside a blend.
+    fn check_everywhere(t: &Terrain) -> usize {
+        let l = t.rounding_m;
+        let span = if l > 0.0 { 2.0 * l } else { 1.0 };
+        let mut inside = 0;
+        for y_i in t.geometry.breaks_up_y_m {
+            for k in -2000..=2000 {
+                inside += check_at(t, y_i + span * f64::from(k) / 2000.0);
+            }
+            for end in [y_i - 0.5 * l, y_i, y_i + 0.5 * l] {
+                let mut down = end;
+                let mut up = end;
+                for _ in 0..4 {
+                    inside += check_at(t, down) + check_at(t, up);
+                    down = down.next_down();
+                    up = up.next_up();
+                }
+            }
+        }
+        // From -W to +W (W at most 200 m, so n at most 20 000).
+        let n = (t.params.width_m * 100.0) as i32;
+        for k in -n..=n {
+            inside += check_at(t, f64::from(k) * 0.01);
+        }
+        for y in [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            1e300,
+            -1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            inside += check_at(t, y);
+        }
+        let g = t.sample(0.0, f64::NAN);
+        assert!(g.height_m.is_nan() && g.dz_dy.is_nan(), "NaN in, NaN out");
+        assert!(
+            g.normal.y.is_nan() && g.normal.z.is_nan(),
+            "NaN normal (x is 0)"
+        );
+        check_at(t, f64::NAN);
+        inside
+    }
+
+    #[test]
+    fn one_pass_gives_the_two_passes_bits() {
+        let flat_bottom = MedianParams::symmetric(22.86, 1.905, 4.0);
+        let shallow = MedianParams {
+            width_m: 10.0,
+            depth_m: 0.2,
+            slope: 4.0,
+            far_slope: 2.0,
+            barrier: false,
+            barrier_offset_m: 0.0,
+        };
+        let cases = [
+            (MedianParams::PAPER, SLOPE_BREAK_ROUNDING_M),
+            (flat_bottom, 0.0),
+            (flat_bottom, SLOPE_BREAK_ROUNDING_M),
+            // Blends that overlap (a slope's run shorter than L), and an L that is no
+            // binary fraction.
+            (shallow, SLOPE_BREAK_ROUNDING_M),
+            (shallow, 0.7),
+            (
+                MedianParams::symmetric(22.86, 0.0, 6.0),
+                SLOPE_BREAK_ROUNDING_M,
+            ),
+        ];
+        for (p, l) in cases {
+            let t = Terrain::with_rounding(&p, l).unwrap();
+            let inside = check_everywhere(&t);
+            if l > 0.0 {
+                // The grid did reach inside the blends, not only the skipped outside.
+                assert!(inside > 4000, "{p:?} L {l}: {inside} points in a blend");
+            }
         }
     }
 
-    /// The breaks and slope changes in increasing y.
-    fn breaks_and_changes(&self) -> impl Iterator<Item = (f64, f64)> {
-        self.geometry
-            .breaks_up_y_m
-            .into_iter()
-            .zip(self.geometry.slope_changes_up)
+    #[test]
+    fn one_pass_gives_the_two_passes_bits_for_a_subnormal_rounding() {
+        // 0.5 L is not exact here (it underflows to 0, or rounds): the far-from-a-break shortcut
+        // must not be taken, and the clamp's fraction (1/2 at a break) is kept.
+        for l in [f64::from_bits(1), f64::from_bits(3)] {
+            let t = Terrain::with_rounding(&MedianParams::PAPER, l).unwrap();
+            check_everywhere(&t);
+            for y_i in t.geometry.breaks_up_y_m {
+                let s = t.slope_dz_dy(0.0, y_i);
+                assert_eq!(s.to_bits(), two_pass_slope_dz_dy(&t, y_i).to_bits());
+            }
+        }
     }
-}
-
-/// The upward unit normal of a ground whose only slope is dz/dy = `s`.
-fn normal_of_slope(s: f64) -> DVec3 {
-    let inv = 1.0 / math::sqrt(1.0 + s * s);
-    DVec3::new(0.0, -s * inv, inv)
 }
