@@ -79,10 +79,11 @@ Scenario (one JSON object; every field optional, a null reads as absent; units i
                     the whole run, every impact solved, lasting contact held, no contact ends
                     the run) | \"paper\" (the paper's reading: first contact at the right-front
                     wheel centre, then only that wheel watched, the run ending at its return)}
-    solver         {\"dt_s\": 0.001 [1e-4, 0.005], \"max_time_s\": 20 [0.01, 120],
+    solver         {\"dt_s\": 0.005 [1e-4, 0.005], \"max_time_s\": 20 [0.01, 120],
                     \"sample_interval_s\": 0.01 [dt_s, 10], a whole number of steps}
-                   dt_s must also resolve the vehicle's fastest mode (the run names
-                   solver.dt_s with the largest step it accepts otherwise).
+                   a step is divided into substeps where the vehicle's fast modes ask for
+                   it (near rest, locked wheels, against the barrier); a vehicle whose
+                   modes even 1e-4 s cannot resolve is refused, naming the field.
     The values shown are the defaults: `{}` is the paper's C-class hatchback on the 1:6
     median at 60 km/h and 10 deg with the steering let go.
 ",

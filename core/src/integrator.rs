@@ -11,16 +11,17 @@
 //!
 //! **Why RK4 at a fixed step.** A fixed step makes a run a pure, repeatable function of its
 //! inputs (the same operations in the same order on every target, hence the same bits), with a
-//! work per simulated second known in advance (what a controller's real-time budget needs). RK4
-//! is fourth-order accurate and its stability region reaches |lambda dt| of about 2.8 on both
-//! the real and the imaginary axis. The vehicle's own motion (body modes of 1-2 Hz, the
-//! steering's of about 4 Hz, the wheel hop at 12-15 Hz) sits at |lambda dt| of 0.1 or less at
-//! the default dt = 1 ms; the model's stiffest parts are faster and heavily damped (the wheel's
-//! spin on its tread spring and the rolling resistance's smoothing near rest, about 1000 1/s for
-//! the C-class at three times its static load: |lambda dt| = 1.05), and
-//! [`crate::model::Model::check_step`] refuses a step beyond 1.5 / |lambda| (1.4-1.7 ms for the
-//! presets). An implicit or adaptive method would buy a longer step at the price of the fixed,
-//! repeatable work per step.
+//! work per simulated second bounded in advance (what a controller's real-time budget needs).
+//! RK4 is fourth-order accurate and its stability region reaches |lambda dt| of about 2.8 on
+//! both the real and the imaginary axis. The vehicle's own motion (body modes of 1-2 Hz, the
+//! steering's of about 4 Hz, the wheel hop at 12-18 Hz) sits at |lambda dt| of 0.6 or less at
+//! the default dt = 5 ms. The model's stiffest parts are faster, heavily damped and fast only in
+//! some states (the wheel's spin near rest or lock, a corner against the barrier):
+//! [`crate::model::Model::advance`] divides a step into equal RK4 substeps where the state at
+//! its start asks for them (`model/stiffness.rs`), no more than the static bound on every mode
+//! asks (1-5 substeps of a 5 ms step for the presets). The division is a function of the state
+//! alone, so the run stays repeatable bit for bit; the work per step is at most the static
+//! bound's.
 //!
 //! The derivative function receives the time and the state and writes the derivative; it holds
 //! no state of its own between calls (the step is `x -> x'`, nothing hidden). A state that is

@@ -176,7 +176,7 @@ pub struct ImpactOptions {
 /// The integrator's settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Solver {
-    /// Fixed step, s (default 0.001).
+    /// Fixed step, s (default 0.005), divided into substeps where the state asks for it.
     pub dt_s: f64,
     /// Bound on the whole run's simulated time, s (default 20).
     pub max_time_s: f64,
@@ -250,9 +250,10 @@ impl Scenario {
     pub const DEFAULT_POST: PostOptions = PostOptions {
         contact: ContactModel::Full,
     };
-    /// Default solver: 1 ms steps, 20 s at most, a sample every 10 ms.
+    /// Default solver: 5 ms steps (each divided into substeps where the state's stiff modes
+    /// ask for it: `model/stiffness.rs`), 20 s at most, a sample every 10 ms.
     pub const DEFAULT_SOLVER: Solver = Solver {
-        dt_s: 0.001,
+        dt_s: 0.005,
         max_time_s: 20.0,
         sample_interval_s: 0.01,
     };

@@ -10,7 +10,7 @@
 //! **Borders.** The values change across a border y_b by a smoothstep over
 //! [`BORDER_BLEND_M`], s(u) = 3u^2 - 2u^3 with u = (y - y_b) / L_b + 1/2 clamped to [0, 1]: C^1,
 //! so a contact point crossing a border at a lateral speed v_y sees the friction change over
-//! L_b / v_y (0.09 s at 5.7 m/s, 90 steps of 1 ms) rather than within one Runge-Kutta step.
+//! L_b / v_y (0.09 s at 5.7 m/s, 18 steps of 5 ms) rather than within one Runge-Kutta step.
 //!
 //! **Values** (scale of the tyre data's dry-asphalt peak friction; added rolling resistance):
 //!

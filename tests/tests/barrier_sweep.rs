@@ -199,8 +199,11 @@ fn sweep(cases: impl Iterator<Item = u64>) -> Tally {
                     let (mut with, mut without) = (s0, s0);
                     let dt = s.solver.dt_s;
                     let t0 = p.t_s - dt;
-                    if p.model.step_at(&mut with, t0, dt, p.step).is_ok()
-                        && free_model.step_at(&mut without, t0, dt, p.step).is_ok()
+                    let (plan, free_plan) = (p.model.substep_plan(), free_model.substep_plan());
+                    if p.model.advance(&mut with, t0, p.t_s, p.step, &plan).is_ok()
+                        && free_model
+                            .advance(&mut without, t0, p.t_s, p.step, &free_plan)
+                            .is_ok()
                     {
                         let share = (p.model.energy_j(&with) - p.model.energy_j(&s0))
                             - (free_model.energy_j(&without) - free_model.energy_j(&s0));
@@ -229,10 +232,14 @@ fn sweep(cases: impl Iterator<Item = u64>) -> Tally {
                             let dt = s.solver.dt_s;
                             let (mut one, mut two) = (s0, s0);
                             let t0 = p.t_s - dt;
-                            if p.model.step_at(&mut one, t0, dt, p.step).is_ok()
-                                && p.model.step_at(&mut two, t0, 0.5 * dt, p.step).is_ok()
+                            let plan = p.model.substep_plan();
+                            let half = 0.5 * dt;
+                            if p.model.advance(&mut one, t0, p.t_s, p.step, &plan).is_ok()
                                 && p.model
-                                    .step_at(&mut two, t0 + 0.5 * dt, 0.5 * dt, p.step)
+                                    .advance(&mut two, t0, t0 + half, p.step, &plan)
+                                    .is_ok()
+                                && p.model
+                                    .advance(&mut two, t0 + half, p.t_s, p.step, &plan)
                                     .is_ok()
                             {
                                 let drift = (p.model.energy_j(&one) - p.model.energy_j(&two)).abs();

@@ -10,7 +10,7 @@
 //! transcendentals) is what a real f32 build would add, and only such a build can measure it.
 //!
 //! The harness is first held to the core's own run: the f64 loop here (the same model, the
-//! same `Model::step_at` calls) gives every 10 ms sample of `run::pre_collision` to the bit.
+//! same `Model::advance` calls, a whole step and its substeps) gives every 10 ms sample of `run::pre_collision` to the bit.
 //! Run with `--nocapture` for the figures.
 
 use errant_core::model::barrier::BarrierContact;
@@ -56,6 +56,7 @@ fn a_state_held_in_f32_stays_within_the_contact_accuracy() {
         let result = run::pre_collision(&scenario, |s| samples.push(*s)).unwrap();
         let contact = result.contact.expect("every study run reaches the barrier");
         let model = model_of(&scenario);
+        let plan = model.substep_plan();
         let dt = scenario.solver.dt_s;
         let start = model.start_state(
             scenario.encroachment.speed_mps(),
@@ -65,11 +66,14 @@ fn a_state_held_in_f32_stays_within_the_contact_accuracy() {
         let steps = (contact.time_s / dt).floor() as u32;
         let mut next_sample = samples.iter().skip(1).peekable();
         for k in 0..steps {
-            // The run's own grid: to t_{k+1} = (k + 1) dt from t_k, h = t_{k+1} - t_k.
+            // The run's own grid: to t_{k+1} = (k + 1) dt from t_k.
             let t = f64::from(k) * dt;
-            let h = f64::from(k + 1) * dt - t;
-            model.step_at(&mut exact, t, h, k + 1).unwrap();
-            model.step_at(&mut single, t, h, k + 1).unwrap();
+            model
+                .advance(&mut exact, t, f64::from(k + 1) * dt, k + 1, &plan)
+                .unwrap();
+            model
+                .advance(&mut single, t, f64::from(k + 1) * dt, k + 1, &plan)
+                .unwrap();
             for x in single.0.iter_mut() {
                 *x = f64::from(*x as f32);
             }

@@ -67,7 +67,7 @@ fn an_empty_object_is_the_paper_default() {
     assert_eq!(s.impact.restitution, None);
     assert_eq!(s.impact.barrier_mass_kg, 1e7);
     assert_eq!(s.impact.barrier_yaw_inertia_kgm2, 1e7);
-    assert_eq!(s.solver.dt_s, 0.001);
+    assert_eq!(s.solver.dt_s, 0.005);
     assert_eq!(s.solver.max_time_s, 20.0);
     assert_eq!(s.solver.sample_interval_s, 0.01);
 }
@@ -490,7 +490,7 @@ fn a_written_run_parses_back_with_every_field() {
         sc["impact"]["restitution"].is_null(),
         "absent restitution: Eq. 19"
     );
-    assert_eq!(sc["solver"]["dt_s"].as_f64(), Some(0.001));
+    assert_eq!(sc["solver"]["dt_s"].as_f64(), Some(0.005));
     // Re-serialized by serde_json, the echoed scenario reads back through the core.
     let echoed = serde_json::to_vec(sc).unwrap();
     assert_eq!(parse_scenario(&echoed).unwrap(), s);
@@ -525,11 +525,11 @@ fn a_run_that_misses_the_barrier_writes_a_null_contact() {
     let s = scenario(r#"{"solver": {"max_time_s": 0.5}, "impact": {"restitution": 0.2}}"#).unwrap();
     let (result, trajectory) = run_recorded(&s);
     assert_eq!(result.end, End::TimeLimit);
-    assert_eq!(result.steps, 500);
+    assert_eq!(result.steps, 100);
     let json: Value = serde_json::from_slice(&written(&s, &result, trajectory.samples())).unwrap();
     assert_eq!(json["end"], "time_limit");
     assert!(json["contact"].is_null(), "{}", json["contact"]);
-    assert_eq!(json["steps"], 500);
+    assert_eq!(json["steps"], 100);
     assert_eq!(
         json["scenario"]["impact"]["restitution"].as_f64(),
         Some(0.2)

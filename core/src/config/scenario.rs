@@ -17,7 +17,7 @@
 //!   "impact":       {"impulse_ratio": 0.3, "restitution": <absent: Eq. 19>,
 //!                    "barrier_mass_kg": 1e7, "barrier_yaw_inertia_kgm2": 1e7},
 //!   "post":         {"contact": "full" | "paper"},
-//!   "solver":       {"dt_s": 0.001, "max_time_s": 20, "sample_interval_s": 0.01}
+//!   "solver":       {"dt_s": 0.005, "max_time_s": 20, "sample_interval_s": 0.01}
 //! }
 //! ```
 //!
@@ -380,7 +380,7 @@ impl RawImpactOptions {
 /// `{"dt_s"?, "max_time_s"?, "sample_interval_s"?}`.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RawSolver {
-    /// Fixed step, s; absent: 0.001.
+    /// Fixed step, s; absent: 0.005.
     pub dt_s: Option<f64>,
     /// Bound on the run's simulated time, s; absent: 20.
     pub max_time_s: Option<f64>,

@@ -69,7 +69,8 @@
 //!
 //! **Step size.** The spring and its damper are stiff modes: [`BarrierContact::fastest_rate_per_s`]
 //! gives their rates (on the smallest effective mass of a corner, two corners at once) for
-//! [`super::Model::check_step`]; at 1 ms they take |lambda dt| < 1.
+//! [`super::Model::fastest_mode`]: a step with a corner at or near the face is divided into
+//! substeps of |lambda h| <= 1.5 ([`super::Model::advance`]; 1.24 ms for the C-class).
 
 use glam::{DMat3, DVec2, DVec3};
 

@@ -203,6 +203,40 @@ impl Model {
         Ok(())
     }
 
+    /// One substep towards the end of a step: from `state` at `t_s`, with `h_s` left to the
+    /// step's end, the first of the equal substeps [`Model::advance`] would divide `h_s` into
+    /// (`model/stiffness.rs`), taken as one RK4 step with its quaternion renormalised. Returns
+    /// its length: `h_s` itself when the state needs no division (then this is
+    /// [`Model::step_at`], bit for bit). The run's stepper takes a step this way, one substep at
+    /// a time, so that the barrier's crossings and impacts are seen after every substep; the
+    /// division of what is left is asked again at each.
+    pub fn substep(
+        &self,
+        state: &mut State,
+        t_s: f64,
+        h_s: f64,
+        step: u32,
+        plan: &SubstepPlan,
+    ) -> Result<f64, Error> {
+        let mut k1 = [0.0; STATE_LEN];
+        let eval = self.derivative_at(t_s, &state.0, &mut k1);
+        let rate = self.local_rate_per_s(&state.0, &k1, &eval, plan, h_s);
+        let n = plan.substeps(rate, h_s);
+        let sub = if n > 1 { h_s / n as f64 } else { h_s };
+        integrator::rk4_step_from(
+            |t, x, dx| {
+                self.derivative_at(t, x, dx);
+            },
+            t_s,
+            sub,
+            &mut state.0,
+            &k1,
+        );
+        integrator::check_finite(&state.0, step)?;
+        state.renormalise();
+        Ok(sub)
+    }
+
     /// The state's time derivative at time 0 from the edge ([`Model::derivative_at`]).
     pub fn derivative(&self, x: &[f64; STATE_LEN], dx: &mut [f64; STATE_LEN]) -> Evaluation {
         self.derivative_at(0.0, x, dx)

@@ -34,7 +34,6 @@ use glam::DMat3;
 use super::state::{quat, vec3, OMEGA, POS, SPIN, STEER_RATE, VEL};
 use super::{barrier, steering, wheel, Evaluation, Model, State, FL, FR, RL, STATE_LEN};
 use crate::error::Error;
-use crate::integrator;
 use crate::math;
 use crate::scenario::Steering;
 
@@ -375,40 +374,31 @@ impl Model {
         rate
     }
 
-    /// Advances `state` from `t_s` by a whole step of `h_s`, divided into the substeps the state
-    /// asks for ([`Model::local_rate_per_s`], [`SubstepPlan::substeps`]); each substep is one
-    /// RK4 step with its quaternion renormalised, and `step` names a non-finite result. Returns
-    /// the substeps taken. With one substep this is [`Model::step_at`], bit for bit.
+    /// Advances `state` from `t_s` to `t_end_s`, one [`Model::substep`] at a time (each
+    /// asking again how to divide what is left), exactly as the run's stepper takes a step
+    /// without a crossing; `step` names a non-finite result. Returns the substeps taken. With
+    /// one substep this is [`Model::step_at`] over `t_end_s - t_s`, bit for bit.
     pub fn advance(
         &self,
         state: &mut State,
         t_s: f64,
-        h_s: f64,
+        t_end_s: f64,
         step: u32,
         plan: &SubstepPlan,
     ) -> Result<u32, Error> {
-        let mut k1 = [0.0; STATE_LEN];
-        let eval = self.derivative_at(t_s, &state.0, &mut k1);
-        let rate = self.local_rate_per_s(&state.0, &k1, &eval, plan, h_s);
-        let n = plan.substeps(rate, h_s);
-        let sub = h_s / n as f64;
-        for k in 0..n {
-            let t = t_s + k as f64 * sub;
-            if k > 0 {
-                self.derivative_at(t, &state.0, &mut k1);
+        let mut t = t_s;
+        let mut taken = 0;
+        loop {
+            let left = t_end_s - t;
+            if left.is_nan() || left <= 0.0 {
+                return Ok(taken);
             }
-            integrator::rk4_step_from(
-                |t, x, dx| {
-                    self.derivative_at(t, x, dx);
-                },
-                t,
-                sub,
-                &mut state.0,
-                &k1,
-            );
-            integrator::check_finite(&state.0, step)?;
-            state.renormalise();
+            let h = self.substep(state, t, left, step, plan)?;
+            taken += 1;
+            if h >= left {
+                return Ok(taken);
+            }
+            t += h;
         }
-        Ok(n)
     }
 }

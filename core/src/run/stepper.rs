@@ -16,7 +16,7 @@ use crate::error::Error;
 use crate::limits::MAX_PRESSED_IMPACTS;
 use crate::math;
 
-/// Regula-falsi refinements of a full-contact crossing after the linear guess.
+/// Regula-falsi refinements of a crossing after the linear guess.
 pub const CROSSING_REFINEMENTS: u32 = 3;
 /// How close to the face a refined crossing puts the corner, m.
 pub const CROSSING_TOLERANCE_M: f64 = 1e-6;
@@ -206,7 +206,10 @@ impl<'a> Engine<'a> {
         }
     }
 
-    /// One step to the next point of the fixed grid; the end it reached, if any.
+    /// One substep towards the next point of the fixed grid ([`Model::substep`]: the whole
+    /// step where the state needs no division); the end it reached, if any. Crossings and
+    /// pressed impacts are looked for after every substep; the samples, the watches and the
+    /// probe see whole steps only.
     fn advance<F: FnMut(&Sample)>(
         &self,
         run: &mut Progress,
@@ -217,11 +220,13 @@ impl<'a> Engine<'a> {
         }
         let before = run.state;
         let t_next = (run.step + 1) as f64 * self.dt_s;
-        let h = t_next - run.t_s;
-        if h > 0.0 {
-            run.substeps_in_step +=
-                self.model
-                    .advance(&mut run.state, run.t_s, h, run.step + 1, &self.plan)?;
+        let left = t_next - run.t_s;
+        let mut h = left;
+        if left > 0.0 {
+            h = self
+                .model
+                .substep(&mut run.state, run.t_s, left, run.step + 1, &self.plan)?;
+            run.substeps_in_step += 1;
         }
         let points = self.geometry.points(&self.model, &run.state);
         let first = run.contact.map(|c| c.point);
@@ -231,11 +236,19 @@ impl<'a> Engine<'a> {
                 return self.touch(run, out, hit, h);
             }
         }
-        run.step += 1;
-        run.t_s = t_next;
+        let whole = h >= left;
+        if whole {
+            run.step += 1;
+            run.t_s = t_next;
+        } else {
+            run.t_s += h;
+        }
         let points = self.pressed_impacts(run, out, points)?;
         if let Some(barrier) = run.barrier.as_mut() {
             barrier.moved_to(points);
+        }
+        if !whole {
+            return Ok(None);
         }
         if let (Some(watch), Some(contact)) = (run.redirection.as_mut(), &self.full) {
             let touching: [Option<f64>; 4] = core::array::from_fn(|i| {
@@ -322,20 +335,17 @@ impl<'a> Engine<'a> {
     }
 
     /// Steps `run.state` (the state at the start of the step) to the crossing `hit` of a step
-    /// of length `h`, and returns the partial step's length. The paper's reading takes the
-    /// linear guess in the point's y; full contact refines it by regula falsi on the corner's
-    /// gap ([`CROSSING_REFINEMENTS`] more partial steps at most, until the corner is within
-    /// [`CROSSING_TOLERANCE_M`] of the face), since a corner's y moves with the body's rotation
-    /// too and the linear guess leaves it up to a fraction of a millimetre off.
+    /// of length `h`, and returns the partial step's length: the linear guess in the point's y,
+    /// refined by regula falsi on the point's gap ([`CROSSING_REFINEMENTS`] more partial steps
+    /// at most, until the point is within [`CROSSING_TOLERANCE_M`] of the face), since a point's
+    /// y moves with the body's rotation and its own acceleration too, and over a 5 ms step the
+    /// linear guess leaves it up to a tenth of a millimetre off. Both readings refine (the
+    /// paper's wheel centre as full contact's corner).
     fn crossing_step(&self, run: &mut Progress, hit: Crossing, h: f64) -> Result<f64, Error> {
         let before = run.state;
         let mut fraction = hit.fraction;
         let (mut lo, mut hi) = ((0.0, hit.gaps_m.0), (1.0, hit.gaps_m.1));
-        let refinements = if self.full.is_some() {
-            CROSSING_REFINEMENTS
-        } else {
-            0
-        };
+        let refinements = CROSSING_REFINEMENTS;
         for k in 0..=refinements {
             run.state = before;
             let partial = fraction * h;
@@ -343,7 +353,7 @@ impl<'a> Engine<'a> {
                 run.substeps_in_step += self.model.advance(
                     &mut run.state,
                     run.t_s,
-                    partial,
+                    run.t_s + partial,
                     run.step + 1,
                     &self.plan,
                 )?;

@@ -82,13 +82,17 @@ mod image {
             Err(_) => false,
         };
 
-        // Per integrator step: the model alone from the start state.
+        // Per integrator step: the model alone from the start state, each whole step divided into
+        // the substeps its state asks for, as a run's are.
         const STEPS: u32 = 200;
         if let Ok((model, mut state, dt)) = fw::bench_model(fw::SCENARIO_JSON) {
+            let plan = model.substep_plan();
             let sw = Stopwatch::start();
             let mut fine = true;
             for i in 0..STEPS {
-                fine &= model.step(&mut state, dt, i + 1).is_ok();
+                fine &= model
+                    .advance(&mut state, i as f64 * dt, (i + 1) as f64 * dt, i + 1, &plan)
+                    .is_ok();
             }
             let lap = sw.lap();
             let _ = writeln!(
