@@ -12,6 +12,13 @@
 //! | the tread's relaxation, V / sigma | 60-240 | at speed |
 //! | the tread's twist friction, |w_rel| / psi_min | up to 500 | the carrier turning fast about the ground normal |
 //! | the barrier's contact (spring, damper, friction) | 200-1200 | a corner at or near the face |
+//! | the spin's damping: the low-speed damping, the rolling resistance's and the brake's smoothing together | their sum: the C-class's static bound 1850, 2800 braking, 9000 braking on soil | a braked wheel coming to rest |
+//!
+//! The last row is the first three acting on the one spin at once: at a braked stop the
+//! contact is below [`wheel::LOW_SPEED_MPS`] and the spin near zero, where both smoothings are
+//! steepest, so the spin's own rate is the sum of the three dampings (1560/s measured on the
+//! C-class's front wheel, more than any of them; `tests/tests/substeps.rs`). Both bounds count
+//! the sum.
 //!
 //! [`Model::fastest_mode`] bounds every mode at its worst (three times the heaviest static
 //! load, a wheel at rest, full braking, the worst surface of the ground, the barrier touched):
@@ -214,20 +221,34 @@ impl Model {
             .fold(0.0f64, |m, c| m.max(c.static_tyre_load_n));
         let peak_load = 3.0 * heaviest;
         let kx = t.model.longitudinal_stiffness_n(peak_load) / t.longitudinal_relaxation_m;
-        // The spin on its tread spring, and its low-speed damping (critical: rate 2 omega_n).
+        // The spin on its tread spring, omega_n, and its own damping: the low-speed damping
+        // (critical: 2 omega_n; the tread's relaxation at 60 m/s in its place at speed), the
+        // rolling resistance's and, braking, the brake's smoothing near zero spin. The three
+        // act on the one spin at once (a braked wheel coming to rest), so they add, as in
+        // `local_rate_per_s`; the spin and tread block's rate is then at most the sum
+        // (module docs), the field the largest part's.
         let spin = t.radius_m * math::sqrt(kx / t.spin_inertia_kgm2);
-        fastest.consider(2.0 * spin, "vehicle.wheel_spin_inertia_kgm2");
+        let relax_x = 60.0 / t.longitudinal_relaxation_m;
+        let low_speed = (2.0 * spin).max(relax_x);
         let rolling = self.largest_rolling_resistance() * peak_load * t.radius_m * t.radius_m
             / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * t.spin_inertia_kgm2);
-        fastest.consider(rolling, "vehicle.wheel_spin_inertia_kgm2");
+        let brake = if self.drive.brake_demand.is_some() {
+            // The brake near lock: T R_e / (V_b J_w) at full demand, R_e at most R0.
+            self.brake_rate_per_s()
+        } else {
+            0.0
+        };
+        let damping_field = if brake > low_speed.max(rolling) {
+            "vehicle.brake_torque_capacity_nm"
+        } else {
+            "vehicle.wheel_spin_inertia_kgm2"
+        };
+        fastest.consider(low_speed + rolling + brake, damping_field);
         fastest.consider(
             60.0 / t.lateral_relaxation_m,
             "vehicle.tyre_lateral_relaxation_m",
         );
-        fastest.consider(
-            60.0 / t.longitudinal_relaxation_m,
-            "vehicle.tyre_longitudinal_relaxation_m",
-        );
+        fastest.consider(relax_x, "vehicle.tyre_longitudinal_relaxation_m");
         // The tread's twist (wheel.rs, "Bore torque"): its friction term at the largest carrier
         // rate assumed and the shortest travel, plus its relaxation at V_low.
         fastest.consider(
@@ -237,10 +258,6 @@ impl Model {
         );
         let contact = self.contact_mode();
         fastest.consider(contact.rate_per_s, contact.field);
-        if self.drive.brake_demand.is_some() {
-            // The brake near lock: T R_e / (V_b J_w) at full demand, R_e at most R0.
-            fastest.consider(self.brake_rate_per_s(), "vehicle.brake_torque_capacity_nm");
-        }
         (fastest.rate_per_s, fastest.field)
     }
 
