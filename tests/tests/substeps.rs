@@ -24,6 +24,7 @@ use errant_core::model::{Model, State, STATE_LEN};
 use errant_core::run::{self, StepProbe};
 use errant_core::scenario::{ContactModel, Scenario, Steering};
 use errant_core::surface::{Surface, Surfaces};
+use errant_core::vehicle::presets;
 use nalgebra::{Complex, DMatrix, DVector, Schur};
 
 /// The whole step the runs take, s (the default about to be).
@@ -349,10 +350,16 @@ fn sliding_along_the_barrier_under_full_contact() {
     holds("paper default, full contact", Scenario::paper_default(), 4);
 }
 
-/// Full braking from 0.2 s: the wheels lock and the car stops.
+/// Full braking from 0.2 s: the wheels lock and the car stops; every preset (their brakes,
+/// wheels and loads differ).
 #[test]
 fn braking_to_lock() {
-    holds("locked braking", braked(1.0, false), 2);
+    for preset in presets::PRESETS.iter() {
+        let mut s = braked(1.0, false);
+        s.preset = preset;
+        s.vehicle = preset.params;
+        holds(&format!("locked braking, {}", preset.name), s, 2);
+    }
 }
 
 /// Full braking with ABS: the wheels held near the peak slip down to the stop.
