@@ -1,6 +1,8 @@
-//! The vehicle model: one integrator step (four RK4 stages, four tyre-model calls each,
-//! `Model::TYRE_CALLS_PER_STEP`), and one whole pre-collision run of the paper's default case
-//! (C-class, 1:6, 60 km/h, 10 deg, steering free: about 2870 steps to barrier contact).
+//! The vehicle model: one RK4 step of 1 ms (four stages, four tyre-model calls each,
+//! `Model::TYRE_CALLS_PER_STEP`), one default step of 5 ms as a run takes it (`Model::advance`:
+//! the substeps the state asks for, one at speed), and one whole pre-collision run of the
+//! paper's default case (C-class, 1:6, 60 km/h, 10 deg, steering free: 2.7 s to barrier contact,
+//! 543 steps of 5 ms).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use errant_core::model::Model;
@@ -25,6 +27,15 @@ fn bench_vehicle(c: &mut Criterion) {
         b.iter(|| {
             let mut s = black_box(on_slope);
             model.step(&mut s, 0.001, 1).unwrap();
+            s
+        })
+    });
+    let plan = model.substep_plan();
+    let dt = scenario.solver.dt_s;
+    c.bench_function("vehicle/default_step", |b| {
+        b.iter(|| {
+            let mut s = black_box(on_slope);
+            model.advance(&mut s, 1.0, 1.0 + dt, 1, &plan).unwrap();
             s
         })
     });

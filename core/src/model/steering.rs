@@ -83,8 +83,9 @@ use crate::vehicle::VehicleParams;
 
 /// Width of the friction's null band in steer rate, rad/s (about 1.1 deg/s at the road wheels,
 /// 17 deg/s at the hand wheel of a 15:1 ratio). HVE's own null band is a user's choice; this
-/// one keeps the band's linear slope T_f / eps within reach of the 1 ms Runge-Kutta step for
-/// every accepted set of data (the time constant J eps / T_f is 8 ms for the C-class preset).
+/// one keeps the band's linear slope T_f / eps within reach of a 5 ms Runge-Kutta step for the
+/// presets (the time constant J eps / T_f is 8 ms for the C-class preset; counted with the modes
+/// that do not depend on the state in [`super::stiffness`]).
 pub const FRICTION_NULL_BAND_RADPS: f64 = 0.02;
 /// Stiffness of the steering stops at the lock angle, N m/rad.
 pub const STOP_RATE_NM_PER_RAD: f64 = 2.0e4;

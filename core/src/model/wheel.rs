@@ -160,9 +160,9 @@ use crate::terrain::Terrain;
 use crate::tyre::{self, Slip, TyreParams};
 
 /// Wheel speed over which the brake torque's direction changes sign smoothly, V_b, m/s: the
-/// brake's rate on the spin near lock, T R_e / (V_b J_w), stays within the 1 ms step's reach for
-/// the presets at full demand (up to 0.9 of [`super::MAX_STABLE_RATE_DT`]; counted in
-/// [`super::Model::fastest_mode`]). A locked wheel then still turns at a peripheral speed below
+/// brake's rate on the spin near lock, T R_e / (V_b J_w), about 950/s for the presets at full
+/// demand, is counted in [`super::Model::fastest_mode`] and in the substeps a braked wheel near
+/// lock takes ([`super::stiffness`]). A locked wheel then still turns at a peripheral speed below
 /// V_b (0.5-0.7 m/s for the presets): its slip is -0.97 at 80 km/h, fully on the sliding branch.
 pub const BRAKE_SMOOTHING_MPS: f64 = 1.0;
 

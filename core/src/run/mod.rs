@@ -82,8 +82,8 @@ pub const RECONTACT_CLEARANCE_M: f64 = 0.05;
 
 /// Runs the whole pipeline of `scenario`, handing every sample to `on_sample`.
 ///
-/// Errors: the scenario's own ([`Scenario::validate`]), a step too large for the vehicle's
-/// fastest mode (on `solver.dt_s`), a non-finite state (naming the step), and an impact the
+/// Errors: the scenario's own ([`Scenario::validate`]), a vehicle whose fastest mode even the
+/// smallest substep cannot resolve (naming the vehicle field), a non-finite state (naming the step), and an impact the
 /// first contact cannot solve.
 pub fn run<F: FnMut(&Sample)>(scenario: &Scenario, on_sample: F) -> Result<RunResult, Error> {
     Engine::new(scenario, false)?.go(on_sample, |_| {})

@@ -1,6 +1,7 @@
-//! The stepping loop: one fixed step at a time ([`Engine::advance`]), the step that crosses the
-//! barrier face redone to the crossing and the impact solved there ([`Engine::touch`]), the
-//! watch asked for an end after every whole step, and at the end the [`RunResult`]
+//! The stepping loop: one substep at a time towards the next point of the fixed grid
+//! ([`Engine::advance`], [`Model::substep`]: the whole step where the state needs no division),
+//! the substep that crosses the barrier face redone to the crossing and the impact solved there
+//! ([`Engine::touch`]), the watch asked for an end after every whole step, and at the end the [`RunResult`]
 //! ([`Engine::result`]). The state of the run in progress is one value ([`Progress`]) handed
 //! from step to step.
 
