@@ -11,16 +11,12 @@ use errant_core::config::scenario::parse_scenario;
 use errant_core::model::Model;
 use errant_core::scenario::{Scenario, Steering};
 use errant_core::surface::{Surface, Surfaces};
-use errant_core::terrain::Terrain;
 
 const T_S: f64 = 1.0;
 
+/// The model a run of `s` steps (`run::model`).
 fn model_of(s: &Scenario) -> Model {
-    let terrain = Terrain::new(&s.median)
-        .unwrap()
-        .with_surfaces(&s.surfaces)
-        .unwrap();
-    Model::new(&s.vehicle, &terrain, s.controls.steering).with_controls(&s.controls)
+    errant_core::run::model(s).unwrap()
 }
 
 fn bench_inputs(c: &mut Criterion) {

@@ -13,12 +13,9 @@
 //! same `Model::advance` calls, a whole step and its substeps) gives every 10 ms sample of `run::pre_collision` to the bit.
 //! Run with `--nocapture` for the figures.
 
-use errant_core::model::barrier::BarrierContact;
-use errant_core::model::{Model, State};
+use errant_core::model::State;
 use errant_core::run;
-use errant_core::scenario::{ContactModel, Scenario};
 use errant_core::study;
-use errant_core::terrain::Terrain;
 
 /// The CG position, heading (deg) and speed of a state.
 fn pose(s: &State) -> (glam::DVec3, f64, f64) {
@@ -30,22 +27,6 @@ fn pose(s: &State) -> (glam::DVec3, f64, f64) {
     )
 }
 
-/// The model the run builds for `s` (`run::stepper`): the barrier's lasting contact in it under
-/// full contact (it acts on no corner before the contact).
-fn model_of(s: &Scenario) -> Model {
-    let terrain = Terrain::new(&s.median)
-        .unwrap()
-        .with_surfaces(&s.surfaces)
-        .unwrap();
-    let model = Model::new(&s.vehicle, &terrain, s.controls.steering).with_controls(&s.controls);
-    match (s.post.contact, terrain.barrier_y_m()) {
-        (ContactModel::Full, Some(face)) => {
-            model.with_barrier(BarrierContact::new(&s.vehicle, face, &s.impact))
-        }
-        _ => model,
-    }
-}
-
 #[test]
 fn a_state_held_in_f32_stays_within_the_contact_accuracy() {
     let (mut worst_pos, mut worst_heading, mut worst_speed) = (0.0f64, 0.0f64, 0.0f64);
@@ -55,7 +36,7 @@ fn a_state_held_in_f32_stays_within_the_contact_accuracy() {
         let mut samples = Vec::new();
         let result = run::pre_collision(&scenario, |s| samples.push(*s)).unwrap();
         let contact = result.contact.expect("every study run reaches the barrier");
-        let model = model_of(&scenario);
+        let model = run::model(&scenario).unwrap();
         let plan = model.substep_plan();
         let dt = scenario.solver.dt_s;
         let start = model.start_state(

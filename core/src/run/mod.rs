@@ -1,7 +1,7 @@
 //! A run: the three stages of the paper (`docs/model.md` section 1) in one pure function of the
 //! scenario, stepped at its fixed step, with the stop conditions and figures checked after every
 //! step. The scenario's `post.contact` chooses how the vehicle meets the barrier
-//! ([`ContactModel`](crate::scenario::ContactModel)): full contact (the default, `docs/model.md`
+//! ([`ContactModel`]): full contact (the default, `docs/model.md`
 //! section 8) or the paper's reading (section 7).
 //!
 //! 1. **Pre-collision**, from the median edge ([`crate::model::Model::start_state`]) until a
@@ -67,7 +67,11 @@ pub use stepper::StepProbe;
 pub use trajectory::Trajectory;
 
 use crate::error::Error;
+use crate::model::barrier::BarrierContact;
+use crate::model::Model;
+use crate::scenario::ContactModel;
 use crate::scenario::Scenario;
+use crate::terrain::Terrain;
 use stepper::Engine;
 
 /// Speed under which the vehicle counts as stopped, m/s.
@@ -80,11 +84,31 @@ pub const ROLLOVER_DEG: f64 = 90.0;
 /// as a re-contact, m (`model.md` section 7).
 pub const RECONTACT_CLEARANCE_M: f64 = 0.05;
 
+/// The model a run of `scenario` steps: its vehicle on its ground (the median's surfaces
+/// included), with its driver's inputs, and under full contact with a barrier the face against
+/// the body's outline ([`Model::with_barrier`]). For callers that step the model themselves
+/// (tests, benches, the firmware's per-step figure) as a run does.
+///
+/// Errors: the ground's ([`Terrain::new`], [`Terrain::with_surfaces`]).
+pub fn model(scenario: &Scenario) -> Result<Model, Error> {
+    let terrain = Terrain::new(&scenario.median)?.with_surfaces(&scenario.surfaces)?;
+    let model = Model::new(&scenario.vehicle, &terrain, scenario.controls.steering)
+        .with_controls(&scenario.controls);
+    Ok(match (scenario.post.contact, terrain.barrier_y_m()) {
+        (ContactModel::Full, Some(face)) => model.with_barrier(BarrierContact::new(
+            &scenario.vehicle,
+            face,
+            &scenario.impact,
+        )),
+        _ => model,
+    })
+}
+
 /// Runs the whole pipeline of `scenario`, handing every sample to `on_sample`.
 ///
 /// Errors: the scenario's own ([`Scenario::validate`]), a vehicle whose fastest mode even the
-/// smallest substep cannot resolve (naming the vehicle field), a non-finite state (naming the step), and an impact the
-/// first contact cannot solve.
+/// smallest substep cannot resolve (naming the vehicle field), a non-finite state (naming the
+/// step), and an impact the first contact cannot solve.
 pub fn run<F: FnMut(&Sample)>(scenario: &Scenario, on_sample: F) -> Result<RunResult, Error> {
     Engine::new(scenario, false)?.go(on_sample, |_| {})
 }

@@ -24,7 +24,7 @@ pub const CROSSING_TOLERANCE_M: f64 = 1e-6;
 use crate::model::barrier::{self, BarrierContact, IMPACT_SPEED_MPS};
 use crate::model::{body, Model, State, SubstepPlan};
 use crate::redirection::{PlanarMotion, RedirectionWatch};
-use crate::scenario::{ContactModel, Scenario};
+use crate::scenario::Scenario;
 use crate::terrain::Terrain;
 
 /// What a run shows an observer after each whole step ([`super::run_probed`]): for tests that
@@ -108,20 +108,9 @@ struct Progress {
 impl<'a> Engine<'a> {
     pub(super) fn new(scenario: &'a Scenario, stop_at_contact: bool) -> Result<Engine<'a>, Error> {
         scenario.validate()?;
-        let terrain = Terrain::new(&scenario.median)?.with_surfaces(&scenario.surfaces)?;
-        let mut model = Model::new(&scenario.vehicle, &terrain, scenario.controls.steering)
-            .with_controls(&scenario.controls);
-        let full = match (scenario.post.contact, terrain.barrier_y_m()) {
-            (ContactModel::Full, Some(face)) => Some(BarrierContact::new(
-                &scenario.vehicle,
-                face,
-                &scenario.impact,
-            )),
-            _ => None,
-        };
-        if let Some(contact) = full {
-            model = model.with_barrier(contact);
-        }
+        let model = super::model(scenario)?;
+        let terrain = model.terrain;
+        let full = model.barrier;
         let solver = scenario.solver;
         model.check_step(solver.dt_s)?;
         Ok(Engine {
