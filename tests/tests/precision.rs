@@ -4,10 +4,12 @@
 //! the f64 run reaches the barrier. A build whose floats are all f32 (the Cortex-M4F's FPU is
 //! single precision) rounds at least this much, so this is a lower bound on its drift: had it
 //! been over the accuracy the step's choice is held to (`docs/performance.md`: 1 cm, 0.1 deg,
-//! 0.01 m/s at the contact), no f32 build could hold that accuracy. It is not (measured: 0.5 mm,
-//! 0.0002 deg, 0.0002 m/s at worst), so the storage of the state does not rule f32 out; the
-//! rounding inside each derivative (the tyre's deflection a difference of positions, the
-//! transcendentals) is what a real f32 build would add, and only such a build can measure it.
+//! 0.01 m/s at the contact), no f32 build could hold that accuracy. It is not (measured at the
+//! default 5 ms step: 0.1 mm, under 0.0001 deg, 0.00003 m/s at worst; 0.5 mm, 0.0002 deg,
+//! 0.0002 m/s at the old 1 ms step, five times the roundings), so the storage of the state does
+//! not rule f32 out; the rounding inside each derivative (the tyre's deflection a difference of
+//! positions, the transcendentals) is what a real f32 build would add, and only such a build
+//! can measure it.
 //!
 //! The harness is first held to the core's own run: the f64 loop here (the same model, the
 //! same `Model::advance` calls, a whole step and its substeps) gives every 10 ms sample of `run::pre_collision` to the bit.
