@@ -190,17 +190,9 @@ impl Model {
 
     /// [`Model::step`] from the time `t_s` from the edge (what the driver's inputs see).
     pub fn step_at(&self, state: &mut State, t_s: f64, dt_s: f64, step: u32) -> Result<(), Error> {
-        integrator::rk4_step(
-            |t, x, dx| {
-                self.derivative_at(t, x, dx);
-            },
-            t_s,
-            dt_s,
-            &mut state.0,
-        );
-        integrator::check_finite(&state.0, step)?;
-        state.renormalise();
-        Ok(())
+        let mut k1 = [0.0; STATE_LEN];
+        self.derivative_at(t_s, &state.0, &mut k1);
+        self.rk4_from(state, t_s, dt_s, step, &k1)
     }
 
     /// One substep towards the end of a step: from `state` at `t_s`, with `h_s` left to the
@@ -223,18 +215,61 @@ impl Model {
         let rate = self.local_rate_per_s(&state.0, &k1, &eval, plan, h_s);
         let n = plan.substeps(rate, h_s);
         let sub = if n > 1 { h_s / n as f64 } else { h_s };
+        self.rk4_from(state, t_s, sub, step, &k1)?;
+        Ok(sub)
+    }
+
+    /// Advances `state` from `t_s` to `t_end_s`, one [`Model::substep`] at a time (each
+    /// asking again how to divide what is left), exactly as the run's stepper takes a step
+    /// without a crossing; `step` names a non-finite result. Returns the substeps taken. With
+    /// one substep this is [`Model::step_at`] over `t_end_s - t_s`, bit for bit.
+    pub fn advance(
+        &self,
+        state: &mut State,
+        t_s: f64,
+        t_end_s: f64,
+        step: u32,
+        plan: &SubstepPlan,
+    ) -> Result<u32, Error> {
+        let mut t = t_s;
+        let mut taken = 0;
+        loop {
+            let left = t_end_s - t;
+            if left.is_nan() || left <= 0.0 {
+                return Ok(taken);
+            }
+            let h = self.substep(state, t, left, step, plan)?;
+            taken += 1;
+            if h >= left {
+                return Ok(taken);
+            }
+            t += h;
+        }
+    }
+
+    /// One RK4 step of `h_s` from `state` at `t_s` whose first stage `k1` is already evaluated
+    /// ([`integrator::rk4_step_from`]), the result checked finite (`step` names it) and its
+    /// quaternion renormalised: the tail [`Model::step_at`] and [`Model::substep`] share.
+    fn rk4_from(
+        &self,
+        state: &mut State,
+        t_s: f64,
+        h_s: f64,
+        step: u32,
+        k1: &[f64; STATE_LEN],
+    ) -> Result<(), Error> {
         integrator::rk4_step_from(
             |t, x, dx| {
                 self.derivative_at(t, x, dx);
             },
             t_s,
-            sub,
+            h_s,
             &mut state.0,
-            &k1,
+            k1,
         );
         integrator::check_finite(&state.0, step)?;
         state.renormalise();
-        Ok(sub)
+        Ok(())
     }
 
     /// The state's time derivative at time 0 from the edge ([`Model::derivative_at`]).

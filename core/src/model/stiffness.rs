@@ -39,7 +39,7 @@
 use glam::DMat3;
 
 use super::state::{quat, vec3, OMEGA, POS, SPIN, STEER_RATE, VEL};
-use super::{barrier, steering, wheel, Evaluation, Model, State, FL, FR, RL, STATE_LEN};
+use super::{barrier, steering, wheel, Evaluation, Model, FL, FR, RL, STATE_LEN};
 use crate::error::Error;
 use crate::math;
 use crate::scenario::Steering;
@@ -96,6 +96,9 @@ pub struct SubstepPlan {
     /// The largest rolling-resistance coefficient on the ground (the tyre's plus the worst
     /// surface's).
     pub rolling_resistance: f64,
+    /// The brake's rate on a wheel's spin near lock at full demand (0 without a brake demand),
+    /// 1/s: counted where a braked wheel's spin comes within reach of zero.
+    pub brake_rate_per_s: f64,
 }
 
 impl SubstepPlan {
@@ -304,6 +307,11 @@ impl Model {
             floor_rate_per_s: floor.rate_per_s,
             contact_rate_per_s: self.contact_mode().rate_per_s,
             rolling_resistance: self.largest_rolling_resistance(),
+            brake_rate_per_s: if self.drive.brake_demand.is_some() {
+                self.brake_rate_per_s()
+            } else {
+                0.0
+            },
         }
     }
 
@@ -323,11 +331,9 @@ impl Model {
         let reach_s = REACH_STEPS * h_s;
         let mut rate = plan.floor_rate_per_s;
         let acceleration = vec3(dx, VEL).length();
-        let rot = DMat3::from_quat(quat(x));
         let angular_acceleration = vec3(dx, OMEGA).length();
         let steer_rate = math::abs(x[STEER_RATE]);
         let steer_acceleration = math::abs(dx[STEER_RATE]);
-        let braking = self.drive.brake_demand.is_some();
         for (i, out) in eval.wheels.iter().enumerate() {
             let deflection_rate = math::abs(out.deflection_rate_mps);
             let deflection = out.deflection_m + reach_s * deflection_rate;
@@ -356,8 +362,10 @@ impl Model {
                 damping += plan.rolling_resistance * fz * t.radius_m * t.radius_m
                     / (wheel::ROLLING_RESISTANCE_SMOOTHING_MPS * spin_inertia);
             }
-            if braking && slowest_spin < SMOOTHING_REACH * wheel::BRAKE_SMOOTHING_MPS {
-                damping += self.brake_rate_per_s();
+            if plan.brake_rate_per_s > 0.0
+                && slowest_spin < SMOOTHING_REACH * wheel::BRAKE_SMOOTHING_MPS
+            {
+                damping += plan.brake_rate_per_s;
             }
             // The spin and the longitudinal tread, a 2 x 2 block [[-a, -R], [b, -c]]: its
             // eigenvalues are at most max(a + c, sqrt(a c + omega_n^2)) in modulus.
@@ -376,6 +384,7 @@ impl Model {
             rate = rate.max(spin_mode).max(relax_y).max(twist);
         }
         if let Some(b) = &self.barrier {
+            let rot = DMat3::from_quat(quat(x));
             let p = vec3(x, POS);
             let v = vec3(x, VEL);
             let omega = vec3(x, OMEGA);
@@ -389,33 +398,5 @@ impl Model {
             }
         }
         rate
-    }
-
-    /// Advances `state` from `t_s` to `t_end_s`, one [`Model::substep`] at a time (each
-    /// asking again how to divide what is left), exactly as the run's stepper takes a step
-    /// without a crossing; `step` names a non-finite result. Returns the substeps taken. With
-    /// one substep this is [`Model::step_at`] over `t_end_s - t_s`, bit for bit.
-    pub fn advance(
-        &self,
-        state: &mut State,
-        t_s: f64,
-        t_end_s: f64,
-        step: u32,
-        plan: &SubstepPlan,
-    ) -> Result<u32, Error> {
-        let mut t = t_s;
-        let mut taken = 0;
-        loop {
-            let left = t_end_s - t;
-            if left.is_nan() || left <= 0.0 {
-                return Ok(taken);
-            }
-            let h = self.substep(state, t, left, step, plan)?;
-            taken += 1;
-            if h >= left {
-                return Ok(taken);
-            }
-            t += h;
-        }
     }
 }

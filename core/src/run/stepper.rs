@@ -335,8 +335,7 @@ impl<'a> Engine<'a> {
         let before = run.state;
         let mut fraction = hit.fraction;
         let (mut lo, mut hi) = ((0.0, hit.gaps_m.0), (1.0, hit.gaps_m.1));
-        let refinements = CROSSING_REFINEMENTS;
-        for k in 0..=refinements {
+        for k in 0..=CROSSING_REFINEMENTS {
             run.state = before;
             let partial = fraction * h;
             if partial > 0.0 {
@@ -348,7 +347,7 @@ impl<'a> Engine<'a> {
                     &self.plan,
                 )?;
             }
-            if k == refinements {
+            if k == CROSSING_REFINEMENTS {
                 return Ok(partial);
             }
             let gap =
